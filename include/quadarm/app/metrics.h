@@ -1,0 +1,32 @@
+#pragma once
+// The run metrics: one JSON object with stable keys, SI units in the names. The catalogue below is
+// the one list of keys; docs/metrics.md explains each, and scenario `expect` blocks may only name
+// keys from it.
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace quadarm::app {
+
+struct MetricInfo {
+  const char* key;
+  bool is_bool;
+  const char* meaning;
+};
+
+const std::vector<MetricInfo>& metricCatalogue();
+const MetricInfo* findMetric(const std::string& key);
+
+// Ordered so the file reads top-down in the catalogue's order.
+using Metrics = nlohmann::ordered_json;
+
+// Median, 99th percentile and maximum of a sample (sorted copy; empty gives zeros).
+struct Percentiles {
+  double median = 0.0;
+  double p99 = 0.0;
+  double max = 0.0;
+};
+Percentiles percentiles(std::vector<double> samples);
+
+}  // namespace quadarm::app

@@ -1,0 +1,67 @@
+#pragma once
+// A scenario file (YAML, format version 1; see docs/scenario_format.md): which scene, which
+// controller, how long, a timeline of operator commands and pushes, and the thresholds on the
+// metrics that make the run pass.
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "quadarm/control/operator_command.h"
+#include "quadarm/sim/simulation.h"
+#include "quadarm/wbc/stand_controller.h"
+
+namespace quadarm::app {
+
+inline constexpr int kScenarioFormatVersion = 1;
+inline constexpr double kHoldForever_s = std::numeric_limits<double>::infinity();
+
+struct TimelineEvent {
+  enum class Kind { EeTwist, BaseVelocity, Mode, Push };
+  Kind kind = Kind::EeTwist;
+  double at_s = 0.0;
+  double for_s = kHoldForever_s;  // how long a twist or velocity lasts; then it returns to zero
+  Eigen::Matrix<double, 6, 1> ee_twist = Eigen::Matrix<double, 6, 1>::Zero();  // m/s, rad/s
+  Eigen::Vector3d base_velocity = Eigen::Vector3d::Zero();                     // m/s, m/s, rad/s
+  control::Mode mode = control::Mode::Stand;
+  sim::Push push;
+};
+
+struct Expectation {
+  enum class Kind { Max, Min, Equals };
+  std::string metric;
+  Kind kind = Kind::Max;
+  double value = 0.0;    // Max / Min: the threshold; Equals: the expected number
+  bool is_bool = false;  // Equals on a true/false metric
+  bool bool_value = false;
+};
+
+struct ControllerConfig {
+  std::string type = "stand_pd";  // stand_pd (more arrive with the whole-body controller)
+  wbc::StandGains stand;
+};
+
+struct Scenario {
+  std::string path;  // the file it came from
+  std::string name;
+  std::string description;
+  std::string scene_path;  // resolved MJCF scene
+  std::string robot_path;  // resolved robot MJCF for the controller's own model
+  double duration_s = 10.0;
+  sim::SimConfig sim;
+  control::Mode initial_mode = control::Mode::Stand;
+  ControllerConfig controller;
+  Eigen::Vector3d initial_base_offset_m = Eigen::Vector3d::Zero();  // added to the stand pose
+  double initial_yaw_rad = 0.0;
+  std::vector<TimelineEvent> timeline;  // sorted by at_s
+  std::vector<Expectation> expect;
+};
+
+// Directory with the robot and scene MJCFs: $QUADARM_MODELS_DIR if set, else the source tree's.
+std::string modelsDir();
+
+// Reads and validates a scenario file. Throws InputError (one line: file, field, expected, found).
+Scenario loadScenario(const std::string& path);
+
+}  // namespace quadarm::app

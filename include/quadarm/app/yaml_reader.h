@@ -1,0 +1,56 @@
+#pragma once
+// Typed, validating access to a YAML document: every failure is an InputError of one line,
+//   FILE:LINE: field 'a.b.c': expected <what>, found <what>
+// so the user can go straight to the mistake.
+#include <initializer_list>
+#include <string>
+
+#include <yaml-cpp/yaml.h>
+#include <Eigen/Core>
+
+#include "quadarm/app/input_error.h"
+
+namespace quadarm::app {
+
+class YamlReader {
+ public:
+  explicit YamlReader(std::string file) : file_(std::move(file)) {}
+
+  // Parses the file; throws InputError for a missing file or a syntax error.
+  YAML::Node parseFile() const;
+
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& field,
+                         const std::string& expected, const std::string& found) const;
+
+  // Rejects keys not in `allowed`, and a node that is not a map.
+  void requireMap(const YAML::Node& node, const std::string& field,
+                  std::initializer_list<const char*> allowed) const;
+
+  double number(const YAML::Node& node, const std::string& field, double min, double max) const;
+  bool boolean(const YAML::Node& node, const std::string& field) const;
+  std::string string(const YAML::Node& node, const std::string& field) const;
+  // One of `choices`; returns its index.
+  int choice(const YAML::Node& node, const std::string& field,
+             std::initializer_list<const char*> choices) const;
+  // A sequence of exactly N numbers, each within [min, max].
+  template <int N>
+  Eigen::Matrix<double, N, 1> vector(const YAML::Node& node, const std::string& field, double min,
+                                     double max) const {
+    if (!node.IsSequence() || node.size() != static_cast<std::size_t>(N)) {
+      fail(node, field, "a list of " + std::to_string(N) + " numbers", describe(node));
+    }
+    Eigen::Matrix<double, N, 1> out;
+    for (int i = 0; i < N; ++i) {
+      out[i] = number(node[i], field + "[" + std::to_string(i) + "]", min, max);
+    }
+    return out;
+  }
+
+  static std::string describe(const YAML::Node& node);
+  const std::string& file() const { return file_; }
+
+ private:
+  std::string file_;
+};
+
+}  // namespace quadarm::app

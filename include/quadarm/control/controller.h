@@ -1,0 +1,53 @@
+#pragma once
+// The interface every controller implements. It sees only RobotState and OperatorCommand and
+// returns a JointCommand: no simulator types, so the same controller can drive hardware.
+#include <array>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "quadarm/control/joint_command.h"
+#include "quadarm/control/operator_command.h"
+#include "quadarm/control/robot_state.h"
+
+namespace quadarm::control {
+
+// Counters a controller reports for the run metrics.
+struct ControllerCounters {
+  long qp_fallback_ticks = 0;  // ticks where the QP did not solve and the fallback acted
+  long nonfinite_state_ticks =
+      0;  // ticks where the state had NaN/inf and the safe command was sent
+};
+
+// What a tracking controller aimed at and what it measured this tick, world frame, for metrics,
+// logs and plots.
+struct TrackingDiagnostics {
+  Eigen::Vector3d ee_ref_pos_m = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d ee_ref_R = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d ee_pos_m = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d ee_R = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d base_ref_pos_m = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d base_ref_R = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d base_pos_m = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d base_R = Eigen::Matrix3d::Identity();
+  std::array<Eigen::Vector3d, kNumFeet> foot_pos_m{};
+  std::array<Eigen::Vector3d, kNumFeet> foot_force_N{};  // the controller's contact forces
+  bool qp_solved = true;                                 // the whole-body QP solved this tick
+  bool fallback_active = false;
+};
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  // Called once before the first tick, with the initial state.
+  virtual void reset(const RobotState& state) = 0;
+  // One control tick. Must not allocate on the heap and must write finite values into `command`.
+  virtual void compute(const RobotState& state, const OperatorCommand& op,
+                       JointCommand& command) = 0;
+  virtual const ControllerCounters& counters() const = 0;
+  virtual std::string name() const = 0;
+  // Tracking diagnostics of the last tick, or nullptr for controllers that track nothing.
+  virtual const TrackingDiagnostics* tracking() const { return nullptr; }
+};
+
+}  // namespace quadarm::control

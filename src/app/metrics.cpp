@@ -1,0 +1,53 @@
+#include "quadarm/app/metrics.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace quadarm::app {
+
+const std::vector<MetricInfo>& metricCatalogue() {
+  static const std::vector<MetricInfo> catalogue = {
+      {"scenario", false, "scenario name"},
+      {"controller", false, "controller type"},
+      {"seed", false, "the --seed of the run"},
+      {"fell", true, "the trunk or the arm touched the terrain, or the trunk dropped too low"},
+      {"fall_reason", false, "what made the run count as a fall (empty if it did not)"},
+      {"sim_time_s", false, "simulated time reached (s)"},
+      {"wall_time_s", false, "wall-clock time of the run loop (s)"},
+      {"realtime_factor", false, "sim_time_s / wall_time_s"},
+      {"control_ticks", false, "controller ticks run"},
+      {"tick_us_median", false, "median controller compute time per tick (us)"},
+      {"tick_us_p99", false, "99th percentile controller compute time per tick (us)"},
+      {"tick_us_max", false, "maximum controller compute time per tick (us)"},
+      {"torque_clipped_ticks", false, "control ticks in which a joint torque hit its limit"},
+      {"nonfinite_state_ticks", false, "ticks whose state had NaN/inf (safe command sent)"},
+      {"qp_fallback_ticks", false, "ticks where the QP failed and the fallback acted"},
+      {"base_z_min_m", false, "lowest trunk-origin height above the terrain below it (m)"},
+      {"base_drift_xy_m", false, "largest horizontal distance of the trunk from its start (m)"},
+      {"base_tilt_max_rad", false, "largest trunk tilt from upright (rad)"},
+  };
+  return catalogue;
+}
+
+const MetricInfo* findMetric(const std::string& key) {
+  for (const MetricInfo& info : metricCatalogue()) {
+    if (key == info.key) return &info;
+  }
+  return nullptr;
+}
+
+Percentiles percentiles(std::vector<double> samples) {
+  Percentiles p;
+  if (samples.empty()) return p;
+  std::sort(samples.begin(), samples.end());
+  const auto at = [&](double fraction) {
+    const std::size_t i = static_cast<std::size_t>(std::ceil(fraction * samples.size())) - 1;
+    return samples[std::min(i, samples.size() - 1)];
+  };
+  p.median = at(0.5);
+  p.p99 = at(0.99);
+  p.max = samples.back();
+  return p;
+}
+
+}  // namespace quadarm::app

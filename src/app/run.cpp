@@ -1,0 +1,168 @@
+#include "quadarm/app/run.h"
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <ostream>
+
+#include <Eigen/Geometry>
+
+#include "quadarm/app/controller_factory.h"
+#include "quadarm/app/csv_log.h"
+#include "quadarm/app/input_error.h"
+#include "quadarm/app/output_file.h"
+#include "quadarm/app/timeline.h"
+#include "quadarm/sim/simulation.h"
+
+namespace quadarm::app {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr double kProgressEvery_s = 2.0;  // wall-clock seconds between progress lines
+
+double seconds(Clock::duration d) {
+  return std::chrono::duration<double>(d).count();
+}
+
+// Tilt of the trunk from upright: the angle between its z axis and world z (rad).
+double tilt_rad(const control::RobotState& s) {
+  const Eigen::Quaterniond quat(s.q[3], s.q[4], s.q[5], s.q[6]);
+  const double cos_tilt = (quat.normalized().toRotationMatrix().col(2)).z();
+  return std::acos(std::clamp(cos_tilt, -1.0, 1.0));
+}
+
+model::VectorQ initialPose(const Scenario& scenario, const model::RobotModel& robot) {
+  model::VectorQ q = robot.standPose();
+  q.head<3>() += scenario.initial_base_offset_m;
+  const Eigen::Quaterniond yaw(
+      Eigen::AngleAxisd(scenario.initial_yaw_rad, Eigen::Vector3d::UnitZ()));
+  const Eigen::Quaterniond stand(q[3], q[4], q[5], q[6]);
+  const Eigen::Quaterniond start = yaw * stand;
+  q.segment<4>(3) << start.w(), start.x(), start.y(), start.z();
+  return q;
+}
+
+}  // namespace
+
+std::vector<std::string> checkExpectations(const std::vector<Expectation>& expect,
+                                           const Metrics& metrics) {
+  std::vector<std::string> failed;
+  for (const Expectation& x : expect) {
+    if (!metrics.contains(x.metric)) {
+      failed.push_back(x.metric + ": expected a value, the run did not produce this metric");
+      continue;
+    }
+    const auto& value = metrics.at(x.metric);
+    if (x.is_bool) {
+      if (value.get<bool>() != x.bool_value) {
+        failed.push_back(x.metric + ": expected " + (x.bool_value ? "true" : "false") + ", got " +
+                         (value.get<bool>() ? "true" : "false"));
+      }
+      continue;
+    }
+    const double v = value.get<double>();
+    const bool ok = x.kind == Expectation::Kind::Max   ? v <= x.value
+                    : x.kind == Expectation::Kind::Min ? v >= x.value
+                                                       : v == x.value;
+    if (!ok) {
+      const char* op = x.kind == Expectation::Kind::Max
+                           ? "<="
+                           : (x.kind == Expectation::Kind::Min ? ">=" : "==");
+      failed.push_back(x.metric + ": expected " + op + " " + std::to_string(x.value) + ", got " +
+                       std::to_string(v));
+    }
+  }
+  return failed;
+}
+
+RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
+  const double duration_s = options.duration_s.value_or(scenario.duration_s);
+  const model::RobotModel robot(scenario.robot_path);
+  sim::Simulation sim(scenario.scene_path, scenario.sim);
+  for (std::size_t i = 0; i < scenario.timeline.size(); ++i) {
+    const TimelineEvent& e = scenario.timeline[i];
+    if (e.kind != TimelineEvent::Kind::Push) continue;
+    try {
+      sim.addPush(e.push);
+    } catch (const std::invalid_argument&) {
+      throw InputError(scenario.path + ": field 'timeline[" + std::to_string(i) +
+                       "].push.body': expected a body of the model, found '" + e.push.body + "'");
+    }
+  }
+  std::unique_ptr<control::Controller> controller = makeController(scenario.controller, robot);
+  // Opened before the run so a bad path fails before any work; committed only at the end.
+  std::unique_ptr<OutputFile> metrics_file;
+  if (!options.metrics_path.empty())
+    metrics_file = std::make_unique<OutputFile>(options.metrics_path, "--metrics");
+  std::unique_ptr<CsvLog> log;
+  if (!options.log_path.empty()) log = std::make_unique<CsvLog>(options.log_path, robot);
+
+  const model::VectorQ q0 = initialPose(scenario, robot);
+  sim.reset(q0, model::VectorV::Zero());
+  TimelinePlayer timeline(scenario.timeline, scenario.initial_mode);
+  controller->reset(sim.state());
+
+  const long ticks = static_cast<long>(std::ceil(duration_s / sim.controlPeriod_s() - 1e-9));
+  std::vector<double> tick_us;
+  tick_us.reserve(ticks);
+  control::JointCommand command;
+  double drift_xy_m = 0.0;
+  double tilt_max_rad = 0.0;
+
+  const Clock::time_point start = Clock::now();
+  Clock::time_point last_progress = start;
+  for (long k = 0; k < ticks; ++k) {
+    const control::RobotState state = sim.state();
+    const control::OperatorCommand& op = timeline.at(state.t_s);
+    const Clock::time_point t0 = Clock::now();
+    controller->compute(state, op, command);
+    tick_us.push_back(seconds(Clock::now() - t0) * 1e6);
+
+    drift_xy_m = std::max(drift_xy_m, (state.q.head<2>() - q0.head<2>()).norm());
+    tilt_max_rad = std::max(tilt_max_rad, tilt_rad(state));
+    const bool upright = sim.stepControlPeriod(command);
+    if (log) log->write(state, command, sim.appliedTorque());
+    if (options.progress != nullptr && seconds(Clock::now() - last_progress) > kProgressEvery_s) {
+      last_progress = Clock::now();
+      *options.progress << "[quadarm] " << scenario.name << ": t = " << sim.time_s() << " / "
+                        << duration_s << " s, realtime factor "
+                        << sim.time_s() / seconds(last_progress - start) << std::endl;
+    }
+    if (!upright) break;
+  }
+  const double wall_s = seconds(Clock::now() - start);
+
+  const sim::SimCounters& sc = sim.counters();
+  const control::ControllerCounters& cc = controller->counters();
+  const Percentiles tick = percentiles(tick_us);
+  RunResult result;
+  Metrics& m = result.metrics;
+  m["scenario"] = scenario.name;
+  m["controller"] = controller->name();
+  m["seed"] = options.seed;
+  m["fell"] = sc.fell;
+  m["fall_reason"] = sc.fall_reason;
+  m["sim_time_s"] = sim.time_s();
+  m["wall_time_s"] = wall_s;
+  m["realtime_factor"] = wall_s > 0.0 ? sim.time_s() / wall_s : 0.0;
+  m["control_ticks"] = sc.control_ticks;
+  m["tick_us_median"] = tick.median;
+  m["tick_us_p99"] = tick.p99;
+  m["tick_us_max"] = tick.max;
+  m["torque_clipped_ticks"] = sc.torque_clipped_ticks;
+  m["nonfinite_state_ticks"] = cc.nonfinite_state_ticks;
+  m["qp_fallback_ticks"] = cc.qp_fallback_ticks;
+  m["base_z_min_m"] = sc.base_z_min_m;
+  m["base_drift_xy_m"] = drift_xy_m;
+  m["base_tilt_max_rad"] = tilt_max_rad;
+  result.failed_expectations = checkExpectations(scenario.expect, m);
+
+  if (log) log->commit();
+  if (metrics_file) {
+    metrics_file->stream() << m.dump(2) << '\n';
+    metrics_file->commit();
+  }
+  return result;
+}
+
+}  // namespace quadarm::app

@@ -1,0 +1,220 @@
+#include "quadarm/app/scenario.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+
+#include "quadarm/app/metrics.h"
+#include "quadarm/app/yaml_reader.h"
+
+namespace quadarm::app {
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kMaxDuration_s = 3600.0;
+constexpr double kMaxLinearSpeed_m_s = 2.0;
+constexpr double kMaxAngularSpeed_rad_s = 5.0;
+constexpr double kMaxPushForce_N = 2000.0;
+constexpr double kMaxGain = 1e5;
+
+std::string resolveScene(const YamlReader& in, const YAML::Node& node) {
+  const std::string scene = in.string(node, "scene");
+  const bool is_path = scene.find('/') != std::string::npos || scene.ends_with(".xml");
+  const fs::path candidate = is_path ? fs::path(in.file()).parent_path() / scene
+                                     : fs::path(modelsDir()) / "scenes" / (scene + ".xml");
+  if (!fs::is_regular_file(candidate)) {
+    in.fail(node, "scene", "a scene name (flat, slope20, stairs10) or an MJCF path",
+            "'" + scene + "' (no file " + candidate.string() + ")");
+  }
+  return candidate.lexically_normal().string();
+}
+
+control::Mode readMode(const YamlReader& in, const YAML::Node& node, const std::string& field) {
+  const int i = in.choice(node, field, {"stand", "manipulation", "locomanipulation"});
+  return static_cast<control::Mode>(i);
+}
+
+void readController(const YamlReader& in, const YAML::Node& node, ControllerConfig& out) {
+  in.requireMap(node, "controller", {"type", "stand_pd"});
+  if (node["type"]) {
+    const int type = in.choice(node["type"], "controller.type", {"stand_pd"});
+    out.type = type == 0 ? "stand_pd" : "";
+  }
+  if (const YAML::Node g = node["stand_pd"]) {
+    in.requireMap(g, "controller.stand_pd",
+                  {"kp_leg_Nm_rad", "kd_leg_Nm_s_rad", "kp_arm_Nm_rad", "kd_arm_Nm_s_rad"});
+    const auto gain = [&](const char* key, double& value) {
+      if (g[key]) value = in.number(g[key], std::string("controller.stand_pd.") + key, 0, kMaxGain);
+    };
+    gain("kp_leg_Nm_rad", out.stand.kp_leg_Nm_rad);
+    gain("kd_leg_Nm_s_rad", out.stand.kd_leg_Nm_s_rad);
+    gain("kp_arm_Nm_rad", out.stand.kp_arm_Nm_rad);
+    gain("kd_arm_Nm_s_rad", out.stand.kd_arm_Nm_s_rad);
+  }
+}
+
+TimelineEvent readEvent(const YamlReader& in, const YAML::Node& node, const std::string& field,
+                        double duration_s) {
+  in.requireMap(node, field, {"at_s", "for_s", "ee_twist", "base_velocity", "mode", "push"});
+  TimelineEvent e;
+  if (!node["at_s"]) in.fail(node, field + ".at_s", "a start time in s", "nothing");
+  e.at_s = in.number(node["at_s"], field + ".at_s", 0.0, duration_s);
+  if (node["for_s"]) e.for_s = in.number(node["for_s"], field + ".for_s", 0.0, kMaxDuration_s);
+
+  int kinds = 0;
+  if (const YAML::Node t = node["ee_twist"]) {
+    ++kinds;
+    e.kind = TimelineEvent::Kind::EeTwist;
+    in.requireMap(t, field + ".ee_twist", {"linear_m_s", "angular_rad_s"});
+    if (t["linear_m_s"]) {
+      e.ee_twist.head<3>() = in.vector<3>(t["linear_m_s"], field + ".ee_twist.linear_m_s",
+                                          -kMaxLinearSpeed_m_s, kMaxLinearSpeed_m_s);
+    }
+    if (t["angular_rad_s"]) {
+      e.ee_twist.tail<3>() = in.vector<3>(t["angular_rad_s"], field + ".ee_twist.angular_rad_s",
+                                          -kMaxAngularSpeed_rad_s, kMaxAngularSpeed_rad_s);
+    }
+  }
+  if (const YAML::Node b = node["base_velocity"]) {
+    ++kinds;
+    e.kind = TimelineEvent::Kind::BaseVelocity;
+    in.requireMap(b, field + ".base_velocity", {"vx_m_s", "vy_m_s", "yaw_rate_rad_s"});
+    const char* keys[3] = {"vx_m_s", "vy_m_s", "yaw_rate_rad_s"};
+    const double limits[3] = {kMaxLinearSpeed_m_s, kMaxLinearSpeed_m_s, kMaxAngularSpeed_rad_s};
+    for (int i = 0; i < 3; ++i) {
+      if (b[keys[i]]) {
+        e.base_velocity[i] =
+            in.number(b[keys[i]], field + ".base_velocity." + keys[i], -limits[i], limits[i]);
+      }
+    }
+  }
+  if (const YAML::Node m = node["mode"]) {
+    ++kinds;
+    e.kind = TimelineEvent::Kind::Mode;
+    e.mode = readMode(in, m, field + ".mode");
+  }
+  if (const YAML::Node p = node["push"]) {
+    ++kinds;
+    e.kind = TimelineEvent::Kind::Push;
+    in.requireMap(p, field + ".push", {"body", "force_N"});
+    if (!p["body"] || !p["force_N"]) {
+      in.fail(p, field + ".push", "both 'body' and 'force_N'", YamlReader::describe(p));
+    }
+    e.push.body = in.string(p["body"], field + ".push.body");
+    e.push.force_N =
+        in.vector<3>(p["force_N"], field + ".push.force_N", -kMaxPushForce_N, kMaxPushForce_N);
+    if (!node["for_s"]) in.fail(node, field + ".for_s", "a push duration in s", "nothing");
+    e.push.start_s = e.at_s;
+    e.push.duration_s = e.for_s;
+  }
+  if (kinds != 1) {
+    in.fail(node, field, "exactly one of ee_twist, base_velocity, mode, push",
+            std::to_string(kinds) + " of them");
+  }
+  return e;
+}
+
+Expectation readExpectation(const YamlReader& in, const std::string& key, const YAML::Node& node) {
+  const std::string field = "expect." + key;
+  const MetricInfo* info = findMetric(key);
+  if (info == nullptr) in.fail(node, field, "a metric name from docs/metrics.md", "'" + key + "'");
+  Expectation x;
+  x.metric = key;
+  if (info->is_bool) {
+    x.kind = Expectation::Kind::Equals;
+    x.is_bool = true;
+    x.bool_value = in.boolean(node, field);
+    return x;
+  }
+  in.requireMap(node, field, {"max", "min", "equals"});
+  if (node.size() != 1) in.fail(node, field, "exactly one of max, min, equals", "several");
+  const auto kv = *node.begin();
+  const std::string op = kv.first.Scalar();
+  x.kind = op == "max" ? Expectation::Kind::Max
+                       : (op == "min" ? Expectation::Kind::Min : Expectation::Kind::Equals);
+  x.value = in.number(kv.second, field + "." + op, -1e12, 1e12);
+  return x;
+}
+
+}  // namespace
+
+std::string modelsDir() {
+  if (const char* env = std::getenv("QUADARM_MODELS_DIR"); env != nullptr && *env != '\0') {
+    return env;
+  }
+  return QUADARM_DEFAULT_MODELS_DIR;
+}
+
+Scenario loadScenario(const std::string& path) {
+  const YamlReader in(path);
+  const YAML::Node root = in.parseFile();
+  in.requireMap(
+      root, "",
+      {"format_version", "name", "description", "scene", "robot", "duration_s", "physics_rate_hz",
+       "control_rate_hz", "initial", "controller", "timeline", "expect"});
+  Scenario s;
+  s.path = path;
+  if (!root["format_version"]) in.fail(root, "format_version", "1", "nothing");
+  const double version = in.number(root["format_version"], "format_version", 1, 1);
+  (void)version;
+  s.name = root["name"] ? in.string(root["name"], "name") : fs::path(path).stem().string();
+  if (root["description"]) s.description = in.string(root["description"], "description");
+  if (!root["scene"]) in.fail(root, "scene", "a scene name or MJCF path", "nothing");
+  s.scene_path = resolveScene(in, root["scene"]);
+  s.robot_path = (fs::path(modelsDir()) / "quadarm.xml").string();
+  if (root["robot"]) {
+    const fs::path robot = fs::path(path).parent_path() / in.string(root["robot"], "robot");
+    if (!fs::is_regular_file(robot)) {
+      in.fail(root["robot"], "robot", "an MJCF file", "no file " + robot.string());
+    }
+    s.robot_path = robot.string();
+  }
+  if (!root["duration_s"]) in.fail(root, "duration_s", "a duration in s", "nothing");
+  s.duration_s = in.number(root["duration_s"], "duration_s", 1e-3, kMaxDuration_s);
+  if (root["physics_rate_hz"]) {
+    s.sim.physics_rate_hz = in.number(root["physics_rate_hz"], "physics_rate_hz", 100, 20000);
+  }
+  if (root["control_rate_hz"]) {
+    s.sim.control_rate_hz = in.number(root["control_rate_hz"], "control_rate_hz", 10, 20000);
+  }
+  const double ratio = s.sim.physics_rate_hz / s.sim.control_rate_hz;
+  if (ratio < 1.0 || std::abs(ratio - std::round(ratio)) > 1e-9) {
+    in.fail(root["control_rate_hz"] ? root["control_rate_hz"] : root, "control_rate_hz",
+            "a whole divisor of physics_rate_hz (" + std::to_string(s.sim.physics_rate_hz) + ")",
+            std::to_string(s.sim.control_rate_hz));
+  }
+
+  if (const YAML::Node init = root["initial"]) {
+    in.requireMap(init, "initial", {"mode", "base_offset_m", "yaw_rad"});
+    if (init["mode"]) s.initial_mode = readMode(in, init["mode"], "initial.mode");
+    if (init["base_offset_m"]) {
+      s.initial_base_offset_m =
+          in.vector<3>(init["base_offset_m"], "initial.base_offset_m", -100, 100);
+    }
+    if (init["yaw_rad"])
+      s.initial_yaw_rad = in.number(init["yaw_rad"], "initial.yaw_rad", -M_PI, M_PI);
+  }
+  if (root["controller"]) readController(in, root["controller"], s.controller);
+
+  if (const YAML::Node timeline = root["timeline"]) {
+    if (!timeline.IsSequence())
+      in.fail(timeline, "timeline", "a list of events", YamlReader::describe(timeline));
+    for (std::size_t i = 0; i < timeline.size(); ++i) {
+      s.timeline.push_back(
+          readEvent(in, timeline[i], "timeline[" + std::to_string(i) + "]", s.duration_s));
+    }
+    std::stable_sort(
+        s.timeline.begin(), s.timeline.end(),
+        [](const TimelineEvent& a, const TimelineEvent& b) { return a.at_s < b.at_s; });
+  }
+  if (const YAML::Node expect = root["expect"]) {
+    if (!expect.IsMap())
+      in.fail(expect, "expect", "a map of metric: threshold", YamlReader::describe(expect));
+    for (const auto& kv : expect)
+      s.expect.push_back(readExpectation(in, kv.first.Scalar(), kv.second));
+  }
+  return s;
+}
+
+}  // namespace quadarm::app

@@ -1,0 +1,144 @@
+#include "quadarm/sim/simulation.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace quadarm::sim {
+namespace {
+
+// Terrain geoms are the static geoms of the world body, in geom group 0; the robot's geoms are in
+// other groups, so ray casts that look for the ground only see group 0.
+constexpr mjtByte kTerrainGroups[mjNGROUP] = {1, 0, 0, 0, 0, 0};
+
+bool startsWith(const char* s, const char* prefix) {
+  return s != nullptr && std::string(s).rfind(prefix, 0) == 0;
+}
+
+}  // namespace
+
+Simulation::Simulation(const std::string& scene_path, const SimConfig& config)
+    : model_(model::loadMjcf(scene_path)), config_(config) {
+  if (!(config.physics_rate_hz > 0.0) || !(config.control_rate_hz > 0.0)) {
+    throw std::invalid_argument("rates must be positive");
+  }
+  const double ratio = config.physics_rate_hz / config.control_rate_hz;
+  steps_per_control_ = static_cast<int>(std::lround(ratio));
+  if (steps_per_control_ < 1 || std::abs(ratio - steps_per_control_) > 1e-9) {
+    throw std::invalid_argument("physics_rate_hz (" + std::to_string(config.physics_rate_hz) +
+                                ") must be a whole multiple of control_rate_hz (" +
+                                std::to_string(config.control_rate_hz) + ")");
+  }
+  model_->opt.timestep = 1.0 / config.physics_rate_hz;
+  control_dt_s_ = steps_per_control_ * model_->opt.timestep;
+  if (model_->nu != control::kNumJoints || model_->nq != control::kNq) {
+    throw model::ModelError(scene_path + ": expected nq 25 and nu 18, found nq " +
+                            std::to_string(model_->nq) + " and nu " + std::to_string(model_->nu));
+  }
+  data_ = model::makeData(model_.get());
+  trunk_body_ = mj_name2id(model_.get(), mjOBJ_BODY, "trunk");
+  if (trunk_body_ < 0) throw model::ModelError(scene_path + ": body 'trunk' not found");
+  guarded_body_.assign(model_->nbody, 0);
+  for (int b = 0; b < model_->nbody; ++b) {
+    const char* name = mj_id2name(model_.get(), mjOBJ_BODY, b);
+    guarded_body_[b] = (b == trunk_body_ || startsWith(name, "arm_")) ? 1 : 0;
+  }
+  for (int j = 0; j < control::kNumJoints; ++j) {
+    tau_max_[j] =
+        std::min(-model_->actuator_ctrlrange[2 * j], model_->actuator_ctrlrange[2 * j + 1]);
+  }
+}
+
+void Simulation::reset(const Eigen::Matrix<double, control::kNq, 1>& q0,
+                       const Eigen::Matrix<double, control::kNv, 1>& v0) {
+  mj_resetData(model_.get(), data_.get());
+  mju_copy(data_->qpos, q0.data(), control::kNq);
+  mju_copy(data_->qvel, v0.data(), control::kNv);
+  mj_forward(model_.get(), data_.get());
+  counters_ = SimCounters{};
+}
+
+void Simulation::addPush(const Push& push) {
+  const int body = mj_name2id(model_.get(), mjOBJ_BODY, push.body.c_str());
+  if (body < 0) throw std::invalid_argument("push: unknown body '" + push.body + "'");
+  pushes_.push_back(push);
+  push_bodies_.push_back(body);
+}
+
+control::RobotState Simulation::state() const {
+  control::RobotState s;
+  s.t_s = data_->time;
+  for (int i = 0; i < control::kNq; ++i) s.q[i] = data_->qpos[i];
+  for (int i = 0; i < control::kNv; ++i) s.v[i] = data_->qvel[i];
+  return s;
+}
+
+void Simulation::applyPushes() {
+  mju_zero(data_->xfrc_applied, 6 * model_->nbody);
+  for (std::size_t i = 0; i < pushes_.size(); ++i) {
+    const Push& p = pushes_[i];
+    if (data_->time >= p.start_s && data_->time < p.start_s + p.duration_s) {
+      for (int k = 0; k < 3; ++k) data_->xfrc_applied[6 * push_bodies_[i] + k] += p.force_N[k];
+    }
+  }
+}
+
+double Simulation::terrainHeightBelow(const Eigen::Vector3d& point) const {
+  const mjtNum start[3] = {point.x(), point.y(), point.z() + 10.0};
+  const mjtNum down[3] = {0.0, 0.0, -1.0};
+  int geom = -1;
+  const mjtNum dist = mj_ray(model_.get(), data_.get(), start, down, kTerrainGroups, 1, -1, &geom);
+  return geom < 0 ? 0.0 : start[2] - dist;
+}
+
+void Simulation::checkFall() {
+  for (int i = 0; i < data_->ncon && !counters_.fell; ++i) {
+    const mjContact& c = data_->contact[i];
+    const int b1 = model_->geom_bodyid[c.geom1];
+    const int b2 = model_->geom_bodyid[c.geom2];
+    const bool terrain1 = model_->body_rootid[b1] == 0;
+    const bool terrain2 = model_->body_rootid[b2] == 0;
+    const int robot_geom = terrain1 ? c.geom2 : c.geom1;
+    if ((terrain1 || terrain2) && guarded_body_[model_->geom_bodyid[robot_geom]]) {
+      counters_.fell = true;
+      const char* name = mj_id2name(model_.get(), mjOBJ_GEOM, robot_geom);
+      counters_.fall_reason = std::string("geom '") + (name ? name : "?") + "' touched the terrain";
+    }
+  }
+  const Eigen::Vector3d trunk(data_->xpos + 3 * trunk_body_);
+  const double height = trunk.z() - terrainHeightBelow(trunk);
+  counters_.base_z_min_m = std::min(counters_.base_z_min_m, height);
+  if (!counters_.fell && height < config_.fall_trunk_height_m) {
+    counters_.fell = true;
+    counters_.fall_reason = "trunk height " + std::to_string(height) + " m below " +
+                            std::to_string(config_.fall_trunk_height_m) + " m";
+  }
+}
+
+bool Simulation::stepControlPeriod(const control::JointCommand& command) {
+  bool clipped = false;
+  control::JointCommand::JointVector q, qd;
+  for (int step = 0; step < steps_per_control_; ++step) {
+    for (int j = 0; j < control::kNumJoints; ++j) {
+      q[j] = data_->qpos[7 + j];
+      qd[j] = data_->qvel[6 + j];
+    }
+    applied_tau_ = command.torqueAt(q, qd);
+    for (int j = 0; j < control::kNumJoints; ++j) {
+      double& tau = applied_tau_[j];
+      if (!std::isfinite(tau)) tau = 0.0;  // never hand NaN to the motors
+      if (std::abs(tau) > tau_max_[j]) {
+        tau = std::copysign(tau_max_[j], tau);
+        clipped = true;
+      }
+      data_->ctrl[j] = tau;
+    }
+    applyPushes();
+    mj_step(model_.get(), data_.get());
+    checkFall();
+  }
+  ++counters_.control_ticks;
+  if (clipped) ++counters_.torque_clipped_ticks;
+  return !counters_.fell;
+}
+
+}  // namespace quadarm::sim

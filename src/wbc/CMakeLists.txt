@@ -1,0 +1,3 @@
+add_library(quadarm_wbc stand_controller.cpp)
+target_include_directories(quadarm_wbc PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(quadarm_wbc PUBLIC quadarm_model quadarm_control)

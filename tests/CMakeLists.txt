@@ -1,0 +1,16 @@
+# One test binary per module; each file in tests/<module>/ mirrors a header in include/quadarm/.
+function(quadarm_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} quadarm_test_support GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE QUADARM_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
+                                             QUADARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             QUADARM_CLI="$<TARGET_FILE:quadarm>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+quadarm_test(model_tests SOURCES model/robot_dynamics_test.cpp model/robot_model_test.cpp LIBS quadarm_model)
+quadarm_test(sim_tests SOURCES sim/simulation_test.cpp LIBS quadarm_sim quadarm_wbc)
+quadarm_test(app_tests SOURCES app/scenario_test.cpp app/cli_test.cpp app/timeline_test.cpp LIBS quadarm_app)
+quadarm_test(wbc_tests SOURCES wbc/stand_controller_test.cpp LIBS quadarm_wbc)
+add_dependencies(app_tests quadarm)

@@ -1,0 +1,22 @@
+#pragma once
+// Counts heap allocations made through the global operator new, so tests can prove that a hot path
+// (a control tick, a QP solve) allocates nothing after setup. Link quadarm_test_support into the
+// test binary; the replacement operators live in alloc_counter.cpp.
+#include <cstddef>
+
+namespace quadarm::test {
+
+// Number of calls to the global operator new (all forms) since the program started.
+std::size_t allocationCount();
+
+// Counts allocations made during the lifetime of the scope.
+class AllocationScope {
+ public:
+  AllocationScope() : start_(allocationCount()) {}
+  std::size_t allocations() const { return allocationCount() - start_; }
+
+ private:
+  std::size_t start_;
+};
+
+}  // namespace quadarm::test
