@@ -101,6 +101,7 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
   sim.reset(q0, model::VectorV::Zero());
   TimelinePlayer timeline(scenario.timeline, scenario.initial_mode);
   controller->reset(sim.state());
+  for (RunObserver* o : options.observers) o->onStart(sim, *controller);
 
   const long ticks = static_cast<long>(std::ceil(duration_s / sim.controlPeriod_s() - 1e-9));
   std::vector<double> tick_us;
@@ -122,6 +123,7 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
     tilt_max_rad = std::max(tilt_max_rad, tilt_rad(state));
     const bool upright = sim.stepControlPeriod(command);
     if (log) log->write(state, command, sim.appliedTorque());
+    for (RunObserver* o : options.observers) o->onControlPeriod(sim, *controller);
     if (options.progress != nullptr && seconds(Clock::now() - last_progress) > kProgressEvery_s) {
       last_progress = Clock::now();
       *options.progress << "[quadarm] " << scenario.name << ": t = " << sim.time_s() << " / "
@@ -131,6 +133,7 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
     if (!upright) break;
   }
   const double wall_s = seconds(Clock::now() - start);
+  for (RunObserver* o : options.observers) o->onEnd(sim);
 
   const sim::SimCounters& sc = sim.counters();
   const control::ControllerCounters& cc = controller->counters();

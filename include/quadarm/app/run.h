@@ -8,15 +8,31 @@
 
 #include "quadarm/app/metrics.h"
 #include "quadarm/app/scenario.h"
+#include "quadarm/control/controller.h"
+#include "quadarm/sim/simulation.h"
 
 namespace quadarm::app {
+
+// Something that watches a run as it goes (a video recorder, a live plot): called after setup,
+// after every control period, and once at the end. Observers must not change the simulation.
+class RunObserver {
+ public:
+  virtual ~RunObserver() = default;
+  virtual void onStart(const sim::Simulation& sim, const control::Controller& controller) = 0;
+  virtual void onControlPeriod(const sim::Simulation& sim,
+                               const control::Controller& controller) = 0;
+  // Called once when the run completes. An observer destroyed without onEnd() (the run threw)
+  // must drop its outputs, so a failed run leaves no half-written files.
+  virtual void onEnd(const sim::Simulation& sim) = 0;
+};
 
 struct RunOptions {
   std::optional<double> duration_s;  // overrides the scenario's
   std::string metrics_path;          // empty: no metrics file
   std::string log_path;              // empty: no CSV log
   unsigned seed = 0;
-  std::ostream* progress = nullptr;  // where the progress line goes (nullptr: nowhere)
+  std::ostream* progress = nullptr;     // where the progress line goes (nullptr: nowhere)
+  std::vector<RunObserver*> observers;  // not owned
 };
 
 struct RunResult {
