@@ -1,0 +1,79 @@
+// hqp_solve FILE: reads an HQP problem file (docs/hqp.md), solves it with HqpSolver and prints the
+// solution and, per level, the status, equality residual, slack norm, rank and iterations.
+// Exit code: 0 when every level is Solved, 1 when the solve is not, 2 on a usage or file error.
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "quadarm/qp/hqp.h"
+#include "quadarm/qp/hqp_problem_file.h"
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: hqp_solve [--cold] FILE\n"
+    "  Solves the hierarchical QP in FILE (format: docs/hqp.md) and prints the solution y,\n"
+    "  then one line per level: status, |A y - b|, |max(0, D y - f)|, rank, active rows,\n"
+    "  iterations, time. --cold: no warm start (it makes no difference on a single solve).\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace quadarm::qp;
+  std::string path;
+  bool cold = false;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--cold") == 0) {
+      cold = true;
+    } else if (std::strcmp(argv[i], "-h") == 0 || std::strcmp(argv[i], "--help") == 0) {
+      std::fputs(kUsage, stdout);
+      return 0;
+    } else if (path.empty()) {
+      path = argv[i];
+    } else {
+      std::fputs(kUsage, stderr);
+      return 2;
+    }
+  }
+  if (path.empty()) {
+    std::fputs(kUsage, stderr);
+    return 2;
+  }
+  HqpProblem problem;
+  try {
+    problem = readHqpProblemFile(path);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "hqp_solve: %s\n", e.what());
+    return 2;
+  }
+  if (problem.num_vars < 1 || problem.levels.empty()) {
+    std::fprintf(stderr,
+                 "hqp_solve: %s: expected at least 1 variable and 1 level, found %d and %zu\n",
+                 path.c_str(), problem.num_vars, problem.levels.size());
+    return 2;
+  }
+  std::vector<LevelShape> shapes;
+  for (const Task& t : problem.levels) shapes.push_back(shapeOf(t));
+  HqpSolver solver;
+  solver.setup(problem.num_vars, shapes);
+  solver.settings().warm_start = !cold;
+  const HqpStatus status = solver.solve(problem.levels);
+
+  std::printf("status %s\n", toString(status));
+  std::printf("vars %d\n", problem.num_vars);
+  std::printf("y");
+  for (int i = 0; i < problem.num_vars; ++i) std::printf(" %.17g", solver.solution()(i));
+  std::printf("\n");
+  std::printf(
+      "# level name status eq_residual slack_norm rank active iterations time_us slack_qp\n");
+  for (std::size_t p = 0; p < problem.levels.size(); ++p) {
+    const LevelDiagnostics& dg = solver.diagnostics()[p];
+    std::printf("level %zu \"%s\" %s %.17g %.17g %d %d %d %.1f %s\n", p + 1,
+                problem.levels[p].name.c_str(), toString(dg.status), dg.eq_residual_norm,
+                dg.slack_norm, dg.rank, dg.active_inequalities, dg.iterations, dg.solve_time_us,
+                dg.used_slack_qp ? "yes" : "no");
+  }
+  return status == QpStatus::Solved ? 0 : 1;
+}

@@ -1,0 +1,137 @@
+#pragma once
+// Strict-priority hierarchical QP with inequalities at every level: the null-space cascade with
+// slacks of shared/METHOD.md, docs/hqp.md gives the details.
+//
+// Levels p = 1..N, each a Task {A_p, b_p, D_p, f_p} over y (n entries). With y_0 = 0, Z_0 = I:
+//
+//   level p:  min_{z,w} |A_p (y_{p-1} + Z z) - b_p|^2 + |w|^2
+//             s.t. D_p (y_{p-1} + Z z) - f_p <= w,  w >= 0,
+//                  D_j (y_{p-1} + Z z) <= f_j for every higher level j (f_j folded, see below)
+//   y_p = y_{p-1} + Z z*,  Z_p = Z N(A_p Z)   (N: pivoted-QR null-space basis),
+//   f_p <- max(f_p, D_p y_p) (the optimal slack folded into the bound, kept hard below).
+//
+// Each level is solved exactly (no weights, no 1e-3 tolerances). The slack problem's optimum has
+// zero slack and the least-squares equality residual whenever the level's "hard" problem (its
+// inequalities hard, its equalities at their least-squares optimum within Z) is feasible, and then
+// any feasible point will do. So the solver first takes the least-squares steps of all levels
+// (they depend on the bases Z only, not on which feasible point a level picks) and solves a single
+// projection QP (identity Hessian, dual active-set method) at the last level with freedom: if it is
+// feasible, every level's hard problem is, and its point is the answer. Otherwise it finds the
+// first level whose hard problem is infeasible, solves that level's slack QP (DenseQpSolver over
+// [z; w]), folds its slacks, and repeats from the next level. The returned point is the one of the
+// lowest level's optimal set closest to where the least-squares steps lead (docs/hqp.md).
+// Levels without freedom left (Z has no columns) are not solved; their diagnostics are evaluated.
+//
+// The shape of every level is fixed at setup(); after it, solve() allocates nothing.
+#include <span>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "quadarm/qp/dense_qp.h"
+#include "quadarm/qp/dual_active_set.h"
+#include "quadarm/qp/null_space_cascade.h"
+#include "quadarm/qp/qp_status.h"
+#include "quadarm/qp/task.h"
+
+namespace quadarm::qp {
+
+// Overall status of an HQP solve: Solved only if every level is Solved; otherwise the first
+// non-Solved level status (InvalidInput for shape or value errors in the input).
+using HqpStatus = QpStatus;
+
+struct HqpSettings {
+  bool warm_start = true;  // start each level from its active set of the previous solve()
+  // Rank threshold of the null-space QR, relative to the largest row norm of the level's A.
+  double rank_threshold = 1e-10;
+  QpSettings qp;  // tolerances and caps of every level's QP
+};
+
+struct LevelDiagnostics {
+  QpStatus status = QpStatus::Solved;
+  double eq_residual_norm = 0.0;  // |A y - b| at the returned solution y
+  double slack_norm = 0.0;        // |max(0, D y - f)| at the returned solution y (original f)
+  int free_dims_before = 0;       // columns of Z entering the level
+  int rank = 0;                   // rank of A Z: dimensions this level fixed
+  int active_inequalities = 0;    // own rows at their (folded) bound at the returned solution
+  int iterations = 0;             // active-set changes of the QPs solved for this level
+  double solve_time_us = 0.0;     // wall time spent on this level (factorisation, steps, QPs)
+  bool used_slack_qp = false;     // the hard problem was infeasible; the slack QP was solved
+};
+
+class HqpSolver {
+ public:
+  // num_vars: n. shapes: the rows of A and D of each level (N >= 1 levels). Reserves all memory:
+  // O(n^2 + n * sum(l_p) + (n + max l_p)^2) doubles. Resets the warm starts.
+  void setup(int num_vars, const std::vector<LevelShape>& shapes);
+
+  // levels: N tasks with exactly the setup() shapes and n columns. Allocates nothing.
+  HqpStatus solve(std::span<const Task> levels);
+
+  HqpStatus status() const { return status_; }
+  // y (n); meaningful unless status() == InvalidInput.
+  const Eigen::VectorXd& solution() const { return y_; }
+  // One entry per level (size N, fixed at setup()).
+  const std::vector<LevelDiagnostics>& diagnostics() const { return diagnostics_; }
+  // The optimal slacks w*_p (l_p) of a level, measured at that level's own solution y_p (for a
+  // level left without freedom: max(0, D y - f) at the solution).
+  Eigen::Ref<const Eigen::VectorXd> levelSlacks(int level) const;
+
+  // Forgets the active sets of the previous solve (the next solve starts cold).
+  void resetWarmStart();
+
+  HqpSettings& settings() { return settings_; }
+  const HqpSettings& settings() const { return settings_; }
+  int numVars() const { return n_; }
+  const std::vector<LevelShape>& shapes() const { return shapes_; }
+
+ private:
+  bool validate(std::span<const Task> levels) const;
+  // Z_p (the freedom entering level p, n x nz_p), formed in basis_.
+  Eigen::Ref<const Eigen::MatrixXd> formBasis(int p);
+  int rowsThrough(int p) const { return ineq_offset_[p] + shapes_[p].ineq_rows; }
+  // Is level p's problem with every inequality hard feasible? Projects `from` (a point of level p's
+  // least-squares set) onto the rows of levels 0..p within from + range(Z_{p+1}); result in y_qp_.
+  QpStatus solveHardQp(int p, const Eigen::Ref<const Eigen::VectorXd>& from);
+  // Level p's slack QP over [z; w] from the point `base` (optimal for levels < p). Result in y_qp_.
+  QpStatus solveSlackQp(int p, const Task& task, const Eigen::Ref<const Eigen::VectorXd>& base);
+  // The least-squares point of level p: y_base_ + Q coords_ (steps of the levels up to p).
+  void chainPoint(int p, Eigen::Ref<Eigen::VectorXd> y);
+  // f <- max(f, D y) for the rows of levels 0..p; the excess on level p's rows is its w*.
+  void foldBounds(int p, const Eigen::Ref<const Eigen::VectorXd>& y);
+  void storeActiveSet(std::span<const int> active, std::vector<int>& out);
+
+  HqpSettings settings_;
+  int n_ = 0;
+  int total_ineq_ = 0;
+  std::vector<LevelShape> shapes_;
+  std::vector<int> ineq_offset_;  // first stacked inequality row of each level
+  HqpStatus status_ = QpStatus::InvalidInput;
+
+  NullSpaceCascade cascade_;  // null-space bases and least-squares steps
+  DualActiveSet projection_;  // the hard (projection) problems
+  DenseQpSolver slack_qp_;    // the slack problems
+
+  Eigen::MatrixXd basis_;    // n x n: Z_p of the QP being solved
+  Eigen::MatrixXd d_all_;    // sum(l_p) x n: all D_p stacked
+  Eigen::VectorXd f_fold_;   // sum(l_p): bounds, folded with the slacks of the solved levels
+  Eigen::VectorXd d_norms_;  // sum(l_p): row norms of the stacked D
+  Eigen::VectorXd f_scale_;  // sum(l_p): |f|, for the tolerances
+  Eigen::VectorXd dy_rows_;  // sum(l_p): D y
+  int known_rows_ = 0;  // dy_rows_ holds D y for the first known_rows_ rows at the current point
+  Eigen::VectorXd w_star_;  // sum(l_p): optimal slacks, at each level's own solution
+  Eigen::VectorXd coords_;  // n: least-squares steps since y_base_, in Q-coordinates
+  Eigen::VectorXd y_, y_base_, y_ls_, y_qp_, residual_, ay_;
+  Eigen::MatrixXd empty_a_;   // 0 x n
+  Eigen::VectorXd empty_b_;   // 0
+
+  // Slack QP data, sized for the largest level: nx = n + max l_p variables.
+  Eigen::MatrixXd sq_h_, sq_c_, sq_a_, sq_m_;
+  Eigen::VectorXd sq_g_, sq_d_, sq_b_, sq_scale_;
+
+  std::vector<std::vector<int>> warm_projection_;  // per level, capacity reserved
+  std::vector<std::vector<int>> warm_slack_;
+  std::vector<LevelDiagnostics> diagnostics_;
+};
+
+}  // namespace quadarm::qp
