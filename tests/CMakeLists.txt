@@ -12,5 +12,17 @@ endfunction()
 quadarm_test(model_tests SOURCES model/robot_dynamics_test.cpp model/robot_model_test.cpp LIBS quadarm_model)
 quadarm_test(sim_tests SOURCES sim/simulation_test.cpp LIBS quadarm_sim quadarm_wbc)
 quadarm_test(app_tests SOURCES app/scenario_test.cpp app/cli_test.cpp app/timeline_test.cpp LIBS quadarm_app)
-quadarm_test(wbc_tests SOURCES wbc/stand_controller_test.cpp LIBS quadarm_wbc)
+quadarm_test(wbc_tests SOURCES wbc/stand_controller_test.cpp wbc/tasks_test.cpp
+                        wbc/manipulation_controller_test.cpp LIBS quadarm_wbc quadarm_sim)
 add_dependencies(app_tests quadarm)
+
+# The paper's experiments as closed-loop checks: each scenario's own `expect` block decides.
+foreach(scenario stand manip_teleop manip_reach_ground manip_reach_far)
+  add_test(NAME scenario_${scenario}
+           COMMAND quadarm run ${PROJECT_SOURCE_DIR}/scenarios/${scenario}.yaml --headless)
+endforeach()
+
+add_executable(wbc_bench ${PROJECT_SOURCE_DIR}/bench/wbc_bench.cpp)
+target_link_libraries(wbc_bench PRIVATE quadarm_wbc quadarm_sim benchmark::benchmark)
+target_compile_definitions(wbc_bench PRIVATE QUADARM_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+set_target_properties(wbc_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)

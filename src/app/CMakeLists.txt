@@ -2,11 +2,14 @@ find_package(nlohmann_json REQUIRED)
 add_library(quadarm_app
   controller_factory.cpp
   csv_log.cpp
+  hqp_dump.cpp
   metrics.cpp
   output_file.cpp
   run.cpp
   scenario.cpp
+  scenario_setup.cpp
   timeline.cpp
+  tracking_metrics.cpp
   yaml_reader.cpp)
 target_include_directories(quadarm_app PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(quadarm_app PUBLIC quadarm_sim quadarm_wbc yaml-cpp nlohmann_json::nlohmann_json)

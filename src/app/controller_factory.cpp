@@ -1,6 +1,7 @@
 #include "quadarm/app/controller_factory.h"
 
 #include "quadarm/app/input_error.h"
+#include "quadarm/wbc/manipulation_controller.h"
 #include "quadarm/wbc/stand_controller.h"
 
 namespace quadarm::app {
@@ -8,7 +9,8 @@ namespace quadarm::app {
 std::unique_ptr<control::Controller> makeController(const ControllerConfig& config,
                                                     const model::RobotModel& model) {
   if (config.type == "stand_pd") return std::make_unique<wbc::StandController>(model, config.stand);
-  throw InputError("controller.type: expected stand_pd, found '" + config.type + "'");
+  if (config.type == "wbc") return std::make_unique<wbc::ManipulationController>(model, config.wbc);
+  throw InputError("controller.type: expected stand_pd or wbc, found '" + config.type + "'");
 }
 
 }  // namespace quadarm::app

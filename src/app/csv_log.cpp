@@ -1,5 +1,9 @@
 #include "quadarm/app/csv_log.h"
 
+#include <string>
+
+#include <Eigen/Geometry>
+
 namespace quadarm::app {
 namespace {
 
@@ -10,7 +14,8 @@ const char* const kBaseV[6] = {"base_vx_m_s",   "base_vy_m_s",   "base_vz_m_s",
 
 }  // namespace
 
-CsvLog::CsvLog(const std::string& path, const model::RobotModel& model) : file_(path, "--log") {
+CsvLog::CsvLog(const std::string& path, const model::RobotModel& model, bool tracking)
+    : file_(path, "--log"), tracking_(tracking) {
   std::ofstream& out = file_.stream();
   out << "t_s";
   for (const char* c : kBaseQ) out << ',' << c;
@@ -23,11 +28,31 @@ CsvLog::CsvLog(const std::string& path, const model::RobotModel& model) : file_(
     for (int j = 0; j < control::kNumJoints; ++j)
       out << ',' << groups[g] << model.jointName(j) << units[g];
   }
+  out << ",tick_us";
+  if (tracking_) {
+    // The measured base position is already in q's columns (base_x_m ...): only its rotation here.
+    for (const char* frame : {"ee_ref", "ee", "base_ref", "base"}) {
+      if (std::string(frame) != "base") {
+        for (const char* axis : {"x", "y", "z"}) out << ',' << frame << '_' << axis << "_m";
+      }
+      for (const char* axis : {"rx", "ry", "rz"}) out << ',' << frame << '_' << axis << "_rad";
+    }
+    for (int f = 0; f < control::kNumFeet; ++f) {
+      for (const char* axis : {"fx", "fy", "fz"})
+        out << ",foot_" << model::kFootNames[f] << '_' << axis << "_N";
+    }
+    for (int f = 0; f < control::kNumFeet; ++f) {
+      for (const char* axis : {"x", "y", "z"})
+        out << ",foot_" << model::kFootNames[f] << '_' << axis << "_m";
+    }
+    out << ",qp_failed_level";
+  }
   out << '\n';
 }
 
 void CsvLog::write(const control::RobotState& state, const control::JointCommand& command,
-                   const control::JointCommand::JointVector& applied_tau_Nm) {
+                   const control::JointCommand::JointVector& applied_tau_Nm, double tick_us,
+                   const control::TrackingDiagnostics* tracking) {
   std::ofstream& out = file_.stream();
   out << state.t_s;
   for (int i = 0; i < control::kNq; ++i) out << ',' << state.q[i];
@@ -36,6 +61,29 @@ void CsvLog::write(const control::RobotState& state, const control::JointCommand
       &applied_tau_Nm, &command.tau_ff_Nm, &command.q_ref_rad, &command.qd_ref_rad_s};
   for (const auto* c : columns) {
     for (int j = 0; j < control::kNumJoints; ++j) out << ',' << (*c)[j];
+  }
+  out << ',' << tick_us;
+  if (tracking_ && tracking != nullptr) {
+    const auto position = [&](const Eigen::Vector3d& p) {
+      out << ',' << p.x() << ',' << p.y() << ',' << p.z();
+    };
+    const auto rotation = [&](const Eigen::Matrix3d& R) {
+      const Eigen::AngleAxisd aa(R);
+      position(aa.angle() * aa.axis());
+    };
+    position(tracking->ee_ref_pos_m);
+    rotation(tracking->ee_ref_R);
+    position(tracking->ee_pos_m);
+    rotation(tracking->ee_R);
+    position(tracking->base_ref_pos_m);
+    rotation(tracking->base_ref_R);
+    rotation(tracking->base_R);
+    for (const Eigen::Vector3d& force : tracking->foot_force_N) {
+      out << ',' << force.x() << ',' << force.y() << ',' << force.z();
+    }
+    for (const Eigen::Vector3d& p : tracking->foot_pos_m)
+      out << ',' << p.x() << ',' << p.y() << ',' << p.z();
+    out << ',' << tracking->qp_failed_level;
   }
   out << '\n';
 }

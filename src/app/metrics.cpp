@@ -25,6 +25,17 @@ const std::vector<MetricInfo>& metricCatalogue() {
       {"base_z_min_m", false, "lowest trunk-origin height above the terrain below it (m)"},
       {"base_drift_xy_m", false, "largest horizontal distance of the trunk from its start (m)"},
       {"base_tilt_max_rad", false, "largest trunk tilt from upright (rad)"},
+      {"ee_pos_err_max_m", false, "largest end-effector position error (m)"},
+      {"ee_pos_err_rms_m", false, "RMS end-effector position error (m)"},
+      {"ee_ori_err_max_rad", false, "largest end-effector orientation error (rad)"},
+      {"base_pos_err_max_m", false,
+       "largest base position error, target inside fixed-base reach (m)"},
+      {"base_ori_err_max_rad", false, "largest base orientation error, target inside reach (rad)"},
+      {"ee_target_reachable_fraction", false,
+       "share of ticks with the target inside fixed-base reach"},
+      {"base_shift_toward_target_m", false, "base displacement toward a target beyond reach (m)"},
+      {"ee_min_z_m", false, "lowest end-effector height (m)"},
+      {"foot_slip_max_m", false, "largest horizontal sliding of a foot on the ground (m)"},
   };
   return catalogue;
 }

@@ -11,7 +11,9 @@
 #include "quadarm/app/csv_log.h"
 #include "quadarm/app/input_error.h"
 #include "quadarm/app/output_file.h"
+#include "quadarm/app/scenario_setup.h"
 #include "quadarm/app/timeline.h"
+#include "quadarm/app/tracking_metrics.h"
 #include "quadarm/sim/simulation.h"
 
 namespace quadarm::app {
@@ -29,17 +31,6 @@ double tilt_rad(const control::RobotState& s) {
   const Eigen::Quaterniond quat(s.q[3], s.q[4], s.q[5], s.q[6]);
   const double cos_tilt = (quat.normalized().toRotationMatrix().col(2)).z();
   return std::acos(std::clamp(cos_tilt, -1.0, 1.0));
-}
-
-model::VectorQ initialPose(const Scenario& scenario, const model::RobotModel& robot) {
-  model::VectorQ q = robot.standPose();
-  q.head<3>() += scenario.initial_base_offset_m;
-  const Eigen::Quaterniond yaw(
-      Eigen::AngleAxisd(scenario.initial_yaw_rad, Eigen::Vector3d::UnitZ()));
-  const Eigen::Quaterniond stand(q[3], q[4], q[5], q[6]);
-  const Eigen::Quaterniond start = yaw * stand;
-  q.segment<4>(3) << start.w(), start.x(), start.y(), start.z();
-  return q;
 }
 
 }  // namespace
@@ -79,23 +70,16 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
   const double duration_s = options.duration_s.value_or(scenario.duration_s);
   const model::RobotModel robot(scenario.robot_path);
   sim::Simulation sim(scenario.scene_path, scenario.sim);
-  for (std::size_t i = 0; i < scenario.timeline.size(); ++i) {
-    const TimelineEvent& e = scenario.timeline[i];
-    if (e.kind != TimelineEvent::Kind::Push) continue;
-    try {
-      sim.addPush(e.push);
-    } catch (const std::invalid_argument&) {
-      throw InputError(scenario.path + ": field 'timeline[" + std::to_string(i) +
-                       "].push.body': expected a body of the model, found '" + e.push.body + "'");
-    }
-  }
+  addPushes(scenario, sim);
   std::unique_ptr<control::Controller> controller = makeController(scenario.controller, robot);
   // Opened before the run so a bad path fails before any work; committed only at the end.
   std::unique_ptr<OutputFile> metrics_file;
   if (!options.metrics_path.empty())
     metrics_file = std::make_unique<OutputFile>(options.metrics_path, "--metrics");
   std::unique_ptr<CsvLog> log;
-  if (!options.log_path.empty()) log = std::make_unique<CsvLog>(options.log_path, robot);
+  if (!options.log_path.empty()) {
+    log = std::make_unique<CsvLog>(options.log_path, robot, scenario.controller.type == "wbc");
+  }
 
   const model::VectorQ q0 = initialPose(scenario, robot);
   sim.reset(q0, model::VectorV::Zero());
@@ -110,6 +94,7 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
   double drift_xy_m = 0.0;
   double tilt_max_rad = 0.0;
 
+  std::unique_ptr<TrackingMetrics> tracking_metrics;
   const Clock::time_point start = Clock::now();
   Clock::time_point last_progress = start;
   for (long k = 0; k < ticks; ++k) {
@@ -118,11 +103,19 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
     const Clock::time_point t0 = Clock::now();
     controller->compute(state, op, command);
     tick_us.push_back(seconds(Clock::now() - t0) * 1e6);
+    if (const control::TrackingDiagnostics* tracking = controller->tracking()) {
+      if (!tracking_metrics) {
+        tracking_metrics = std::make_unique<TrackingMetrics>(robot);
+        tracking_metrics->start(sim, *tracking);
+      }
+      tracking_metrics->update(sim, *tracking);
+    }
 
     drift_xy_m = std::max(drift_xy_m, (state.q.head<2>() - q0.head<2>()).norm());
     tilt_max_rad = std::max(tilt_max_rad, tilt_rad(state));
     const bool upright = sim.stepControlPeriod(command);
-    if (log) log->write(state, command, sim.appliedTorque());
+    if (log)
+      log->write(state, command, sim.appliedTorque(), tick_us.back(), controller->tracking());
     for (RunObserver* o : options.observers) o->onControlPeriod(sim, *controller);
     if (options.progress != nullptr && seconds(Clock::now() - last_progress) > kProgressEvery_s) {
       last_progress = Clock::now();
@@ -158,6 +151,7 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
   m["base_z_min_m"] = sc.base_z_min_m;
   m["base_drift_xy_m"] = drift_xy_m;
   m["base_tilt_max_rad"] = tilt_max_rad;
+  if (tracking_metrics) tracking_metrics->write(m);
   result.failed_expectations = checkExpectations(scenario.expect, m);
 
   if (log) log->commit();

@@ -35,12 +35,57 @@ control::Mode readMode(const YamlReader& in, const YAML::Node& node, const std::
   return static_cast<control::Mode>(i);
 }
 
-void readController(const YamlReader& in, const YAML::Node& node, ControllerConfig& out) {
-  in.requireMap(node, "controller", {"type", "stand_pd"});
-  if (node["type"]) {
-    const int type = in.choice(node["type"], "controller.type", {"stand_pd"});
-    out.type = type == 0 ? "stand_pd" : "";
+void readPoseGains(const YamlReader& in, const YAML::Node& node, const std::string& field,
+                   wbc::PoseGains& out) {
+  in.requireMap(node, field, {"kp_lin", "kd_lin", "kp_ang", "kd_ang"});
+  const auto gain = [&](const char* key, double& value) {
+    if (node[key]) value = in.number(node[key], field + "." + key, 0, kMaxGain);
+  };
+  gain("kp_lin", out.kp_lin);
+  gain("kd_lin", out.kd_lin);
+  gain("kp_ang", out.kp_ang);
+  gain("kd_ang", out.kd_ang);
+}
+
+void readWbc(const YamlReader& in, const YAML::Node& node, wbc::ManipulationConfig& out) {
+  const std::string f = "controller.wbc";
+  in.requireMap(
+      node, f,
+      {"ee_gains", "base_gains", "friction_mu", "f_min_N", "f_max_N", "joint_limit_lookahead_k",
+       "ee_bound_half_extent_m", "ee_min_height_m", "qp_max_iterations"});
+  if (node["ee_gains"]) readPoseGains(in, node["ee_gains"], f + ".ee_gains", out.ee_gains);
+  if (node["base_gains"]) readPoseGains(in, node["base_gains"], f + ".base_gains", out.base_gains);
+  if (node["friction_mu"])
+    out.friction.mu = in.number(node["friction_mu"], f + ".friction_mu", 0.05, 2.0);
+  if (node["f_min_N"])
+    out.friction.f_min_N = in.number(node["f_min_N"], f + ".f_min_N", 0.0, 200.0);
+  if (node["f_max_N"])
+    out.friction.f_max_N = in.number(node["f_max_N"], f + ".f_max_N", 10.0, 5000.0);
+  if (node["joint_limit_lookahead_k"]) {
+    out.joint_limits.lookahead_k =
+        in.number(node["joint_limit_lookahead_k"], f + ".joint_limit_lookahead_k", 1.0, 100.0);
   }
+  if (node["ee_bound_half_extent_m"]) {
+    out.ee_limits.box_half_extent_m =
+        in.vector<3>(node["ee_bound_half_extent_m"], f + ".ee_bound_half_extent_m", 0.0, 2.0);
+  }
+  if (node["ee_min_height_m"]) {
+    out.ee_limits.min_height_m =
+        in.number(node["ee_min_height_m"], f + ".ee_min_height_m", 0.0, 2.0);
+  }
+  if (node["qp_max_iterations"]) {
+    out.qp_max_iterations =
+        static_cast<int>(in.number(node["qp_max_iterations"], f + ".qp_max_iterations", 0, 100000));
+  }
+}
+
+void readController(const YamlReader& in, const YAML::Node& node, ControllerConfig& out) {
+  in.requireMap(node, "controller", {"type", "stand_pd", "wbc"});
+  if (node["type"]) {
+    const int type = in.choice(node["type"], "controller.type", {"stand_pd", "wbc"});
+    out.type = type == 0 ? "stand_pd" : "wbc";
+  }
+  if (node["wbc"]) readWbc(in, node["wbc"], out.wbc);
   if (const YAML::Node g = node["stand_pd"]) {
     in.requireMap(g, "controller.stand_pd",
                   {"kp_leg_Nm_rad", "kd_leg_Nm_s_rad", "kp_arm_Nm_rad", "kd_arm_Nm_s_rad"});
@@ -196,6 +241,12 @@ Scenario loadScenario(const std::string& path) {
       s.initial_yaw_rad = in.number(init["yaw_rad"], "initial.yaw_rad", -M_PI, M_PI);
   }
   if (root["controller"]) readController(in, root["controller"], s.controller);
+  s.controller.wbc.control_dt_s = 1.0 / s.sim.control_rate_hz;
+  if (s.controller.type == "wbc" && s.initial_mode != control::Mode::Manipulation) {
+    in.fail(root["initial"] ? root["initial"] : root, "initial.mode",
+            "manipulation (the only whole-body controller mode so far)",
+            std::string("'") + control::toString(s.initial_mode) + "'");
+  }
 
   if (const YAML::Node timeline = root["timeline"]) {
     if (!timeline.IsSequence())

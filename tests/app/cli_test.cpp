@@ -9,6 +9,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "quadarm/qp/hqp_problem_file.h"
+
 namespace {
 namespace fs = std::filesystem;
 
@@ -147,3 +149,36 @@ TEST(CliTest, ShortRunWritesMetricsAndLogAndChecksExpectations) {
 }
 
 }  // namespace
+
+TEST(CliTest, DumpHqpWritesReplayableProblemFiles) {
+  const std::string scenario =
+      write("wbc.yaml",
+            "format_version: 1\nscene: flat\nduration_s: 0.1\ninitial: {mode: manipulation}\n"
+            "controller: {type: wbc}\n");
+  const fs::path dir = fs::path(testing::TempDir()) / "cli_dumps";
+  fs::remove_all(dir);
+  const Result r = runCli("run " + scenario + " --dump-hqp " + dir.string() + " --dump-every 10");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(dir)) files.push_back(e.path().filename().string());
+  std::sort(files.begin(), files.end());
+  ASSERT_EQ(files.size(), 5u);  // ticks 0, 10, 20, 30, 40 of 50
+  EXPECT_EQ(files.front(), "tick_0000000.hqp");
+  const quadarm::qp::HqpProblem problem =
+      quadarm::qp::readHqpProblemFile((dir / files[1]).string());
+  EXPECT_EQ(problem.num_vars, 36);
+  ASSERT_EQ(problem.levels.size(), 5u);
+  EXPECT_EQ(problem.levels[0].A.rows(), 18);
+  EXPECT_EQ(problem.levels[1].D.rows(), 96);
+}
+
+TEST(CliTest, DumpHqpNeedsAnHqpController) {
+  const std::string scenario =
+      write("stand_dump.yaml", "format_version: 1\nscene: flat\nduration_s: 0.1\n");
+  const Result r =
+      runCli("run " + scenario + " --dump-hqp " + testing::TempDir() + "/cli_no_dumps");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("--dump-hqp: expected a controller that solves an HQP"),
+            std::string::npos)
+      << r.output;
+}

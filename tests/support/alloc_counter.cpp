@@ -1,25 +1,25 @@
+// Counts every heap allocation of the process by interposing the C allocator: glibc lets a
+// program replace malloc, free, calloc and realloc (and the aligned variants), and everything
+// allocates through them: operator new in libstdc++, Eigen (which calls malloc directly, so an
+// operator-new counter alone would miss it) and MuJoCo. The replacements forward to glibc's own
+// implementation (the __libc_* entry points), so memory from any of them may be freed by any.
 #include "alloc_counter.h"
 
 #include <atomic>
-#include <cstdlib>
-#include <new>
+#include <cstddef>
+
+extern "C" {
+void* __libc_malloc(std::size_t size);
+void* __libc_calloc(std::size_t count, std::size_t size);
+void* __libc_realloc(void* p, std::size_t size);
+void* __libc_memalign(std::size_t alignment, std::size_t size);
+void __libc_free(void* p);
+}
 
 namespace {
 std::atomic<std::size_t> g_allocations{0};
-
-void* countedAllocate(std::size_t size) {
+void count() {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-
-void* countedAllocateAligned(std::size_t size, std::align_val_t alignment) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  const std::size_t a = static_cast<std::size_t>(alignment);
-  // aligned_alloc wants the size to be a multiple of the alignment.
-  const std::size_t rounded = ((size == 0 ? 1 : size) + a - 1) / a * a;
-  if (void* p = std::aligned_alloc(a, rounded)) return p;
-  throw std::bad_alloc();
 }
 }  // namespace
 
@@ -29,39 +29,33 @@ std::size_t allocationCount() {
 }
 }  // namespace quadarm::test
 
-void* operator new(std::size_t size) {
-  return countedAllocate(size);
+extern "C" {
+void* malloc(std::size_t size) {
+  count();
+  return __libc_malloc(size);
 }
-void* operator new[](std::size_t size) {
-  return countedAllocate(size);
+void* calloc(std::size_t n, std::size_t size) {
+  count();
+  return __libc_calloc(n, size);
 }
-void* operator new(std::size_t size, std::align_val_t a) {
-  return countedAllocateAligned(size, a);
+void* realloc(void* p, std::size_t size) {
+  count();
+  return __libc_realloc(p, size);
 }
-void* operator new[](std::size_t size, std::align_val_t a) {
-  return countedAllocateAligned(size, a);
+void* aligned_alloc(std::size_t alignment, std::size_t size) {
+  count();
+  return __libc_memalign(alignment, size);
 }
-void operator delete(void* p) noexcept {
-  std::free(p);
+void* memalign(std::size_t alignment, std::size_t size) {
+  count();
+  return __libc_memalign(alignment, size);
 }
-void operator delete[](void* p) noexcept {
-  std::free(p);
+int posix_memalign(void** out, std::size_t alignment, std::size_t size) {
+  count();
+  *out = __libc_memalign(alignment, size);
+  return *out == nullptr ? 12 /* ENOMEM */ : 0;
 }
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
+void free(void* p) {
+  __libc_free(p);
 }
-void operator delete[](void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
-  std::free(p);
 }

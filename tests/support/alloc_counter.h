@@ -1,7 +1,8 @@
 #pragma once
-// Counts heap allocations made through the global operator new, so tests can prove that a hot path
+// Counts every heap allocation (malloc and friends, hence also operator new, Eigen and MuJoCo),
+// so tests can prove that a hot path
 // (a control tick, a QP solve) allocates nothing after setup. Link quadarm_test_support into the
-// test binary; the replacement operators live in alloc_counter.cpp.
+// test binary; the replacement allocator lives in alloc_counter.cpp.
 #include <cstddef>
 
 namespace quadarm::test {

@@ -1,10 +1,13 @@
 #pragma once
-// The run's CSV log, one row per control tick: time, q (25), v (24), the applied torque, and the
-// command's references (feed-forward torque, q_ref, qd_ref). The header names every column with
-// its unit.
+// The run's CSV log, one row per control tick: time, q (25), v (24), the applied torque, the
+// command's references (feed-forward torque, q_ref, qd_ref), the controller's compute time, and,
+// for a tracking controller, the end-effector and base references and measurements (position and
+// orientation as a rotation vector, world frame) and the planned contact forces. The header names
+// every column with its unit.
 #include <string>
 
 #include "quadarm/app/output_file.h"
+#include "quadarm/control/controller.h"
 #include "quadarm/control/joint_command.h"
 #include "quadarm/control/robot_state.h"
 #include "quadarm/model/robot_model.h"
@@ -13,13 +16,16 @@ namespace quadarm::app {
 
 class CsvLog {
  public:
-  CsvLog(const std::string& path, const model::RobotModel& model);
+  // `tracking`: whether the controller reports TrackingDiagnostics (adds those columns).
+  CsvLog(const std::string& path, const model::RobotModel& model, bool tracking);
   void write(const control::RobotState& state, const control::JointCommand& command,
-             const control::JointCommand::JointVector& applied_tau_Nm);
+             const control::JointCommand::JointVector& applied_tau_Nm, double tick_us,
+             const control::TrackingDiagnostics* tracking);
   void commit() { file_.commit(); }
 
  private:
   OutputFile file_;
+  bool tracking_;
 };
 
 }  // namespace quadarm::app

@@ -10,6 +10,7 @@
 
 #include "quadarm/control/operator_command.h"
 #include "quadarm/sim/simulation.h"
+#include "quadarm/wbc/manipulation_controller.h"
 #include "quadarm/wbc/stand_controller.h"
 
 namespace quadarm::app {
@@ -38,8 +39,9 @@ struct Expectation {
 };
 
 struct ControllerConfig {
-  std::string type = "stand_pd";  // stand_pd (more arrive with the whole-body controller)
+  std::string type = "stand_pd";  // stand_pd | wbc
   wbc::StandGains stand;
+  wbc::ManipulationConfig wbc;  // the whole-body controller (manipulation mode)
 };
 
 struct Scenario {

@@ -33,6 +33,8 @@ struct TrackingDiagnostics {
   std::array<Eigen::Vector3d, kNumFeet> foot_pos_m{};
   std::array<Eigen::Vector3d, kNumFeet> foot_force_N{};  // the controller's contact forces
   bool qp_solved = true;                                 // the whole-body QP solved this tick
+  const char* qp_status = "Solved";  // the solver's status name (static storage)
+  int qp_failed_level = -1;          // first level that did not solve (0-based), -1 when all did
   bool fallback_active = false;
 };
 

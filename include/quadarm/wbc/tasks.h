@@ -1,0 +1,102 @@
+#pragma once
+// Builders of the whole-body controller's tasks (METHOD.md, "Tasks as values"). Each writes a
+// qp::Task over y (VarLayout) whose shape is fixed for the whole run: contacts switch by zero rows
+// and bounds, never by resizing. Call the matching `make*Task()` once at setup to get a Task of the
+// right shape; the `update*` functions then only overwrite values and allocate nothing.
+#include <array>
+
+#include <Eigen/Core>
+
+#include "quadarm/model/robot_dynamics.h"
+#include "quadarm/qp/task.h"
+#include "quadarm/wbc/contacts.h"
+#include "quadarm/wbc/var_layout.h"
+
+namespace quadarm::wbc {
+
+inline constexpr int kDynamicsRows = 6;
+inline constexpr int kContactRows = 3 * control::kNumFeet;  // 12
+inline constexpr int kFrictionRowsPerFoot = 6;
+inline constexpr int kFrictionRows = kFrictionRowsPerFoot * control::kNumFeet;  // 24
+inline constexpr int kTorqueLimitRows = 2 * control::kNumJoints;                // 36
+inline constexpr int kJointLimitRows = 2 * control::kNumJoints;                 // 36
+inline constexpr int kPoseRows = 6;
+
+struct FrictionParams {
+  double mu = 0.4;         // controller's friction coefficient, at or below the true one
+  double f_min_N = 5.0;    // minimum normal force of a stance foot
+  double f_max_N = 300.0;  // maximum normal force of a stance foot
+};
+
+struct JointLimitParams {
+  double control_dt_s = 0.002;
+  double lookahead_k = 4.0;  // the Taylor look-ahead dt = k * control_dt (eq. 13-15)
+};
+
+// A pose and its derivatives, all in the world frame.
+struct PoseReference {
+  Eigen::Vector3d pos_m = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d vel_m_s = Eigen::Vector3d::Zero();
+  Eigen::Vector3d omega_rad_s = Eigen::Vector3d::Zero();
+  Eigen::Vector3d acc_m_s2 = Eigen::Vector3d::Zero();
+  Eigen::Vector3d alpha_rad_s2 = Eigen::Vector3d::Zero();
+};
+
+struct PoseGains {
+  double kp_lin = 400.0;  // 1/s^2
+  double kd_lin = 40.0;   // 1/s
+  double kp_ang = 400.0;  // 1/s^2
+  double kd_ang = 40.0;   // 1/s
+};
+
+// Orientation error as a rotation vector, world frame: log(R_ref R^T).
+Eigen::Vector3d orientationError(const Eigen::Matrix3d& R_ref, const Eigen::Matrix3d& R);
+
+// Eq. (17) for a pose: [linear; angular] commanded acceleration, world frame.
+Eigen::Matrix<double, 6, 1> poseAcceleration(const PoseReference& ref, const PoseGains& gains,
+                                             const Eigen::Vector3d& pos, const Eigen::Matrix3d& R,
+                                             const Eigen::Matrix<double, 6, 1>& twist);
+
+qp::Task makeTask(const char* name, int equality_rows, int inequality_rows);
+
+// Floating-base dynamics (4): [M_b, -J_cb^T] y = -h_b. 6 equality rows.
+void updateDynamicsTask(const model::RobotDynamics& dyn, qp::Task& task);
+// No contact motion (3): [J_c, 0] y = -Jdot_c v for stance feet; zero rows for swing feet. 12 rows.
+void updateContactTask(const model::RobotDynamics& dyn, const Contacts& contacts, qp::Task& task);
+// Friction pyramids with normal-force bounds, 6 rows per foot; a swing foot's force is bounded to
+// 0.
+void updateFrictionTask(const Contacts& contacts, const FrictionParams& params, qp::Task& task);
+// Torque limits through eq. (8): -tau_max <= M_j vdot + h_j - J_cj^T lambda <= tau_max. 36 rows.
+void updateTorqueLimitTask(const model::RobotDynamics& dyn, qp::Task& task);
+// Joint position limits by the Taylor look-ahead (13-15) intersected with the speed limits,
+// as bounds on the joint accelerations. 36 rows.
+void updateJointLimitTask(const model::RobotModel& model, const model::VectorQ& q,
+                          const model::VectorV& v, const JointLimitParams& params, qp::Task& task);
+// End-effector pose (17, 19): [J_e, 0] y = xdd_cmd - Jdot_e v. 6 rows.
+void updateEndEffectorTask(const model::RobotDynamics& dyn, const model::VectorV& v,
+                           const PoseReference& ref, const PoseGains& gains, qp::Task& task);
+// Base pose (21) with J_b = [I_6 0]: the rows are v's own base coordinates (linear world, angular
+// base frame), so the angular command is rotated into the base frame. 6 rows.
+void updateBasePoseTask(const model::RobotDynamics& dyn, const model::VectorV& v,
+                        const PoseReference& ref, const PoseGains& gains, qp::Task& task);
+// Lowest level, so the solution is unique: small base accelerations and contact forces, and joint
+// accelerations that pull the joints gently back to a posture (a joint-space PD). The posture
+// matters where the tasks above leave freedom, such as a stretched arm at a singularity: without
+// it the arm may leave a singular pose on another inverse-kinematics branch (elbow flipped).
+// 36 rows, weighted.
+struct RegularisationWeights {
+  double vdot = 1e-3;        // per (m/s^2 or rad/s^2)
+  double force = 1e-2;       // per N
+  double posture_kp = 25.0;  // 1/s^2
+  double posture_kd = 10.0;  // 1/s
+};
+void updateRegularisationTask(const RegularisationWeights& weights, const model::VectorQ& q,
+                              const model::VectorV& v, const model::VectorQ& posture,
+                              qp::Task& task);
+
+// Copies the rows of `parts` into `level`, whose shape must be the sum of theirs (make it once
+// with qp::stackTasks). No allocation, unlike qp::stackTasks.
+void copyRowsInto(std::initializer_list<const qp::Task*> parts, qp::Task& level);
+
+}  // namespace quadarm::wbc

@@ -1,0 +1,24 @@
+# Paper Fig. 3c-d and Fig. 4: the end effector goes forward beyond what the arm alone reaches, up
+# to the reference's position bound (0.50 m ahead of where manipulation began), holds, and
+# returns. Past the arm's fixed-base reach the end-effector task (level 2) takes the base's
+# freedom: the torso leans toward the target (level 3 gives way), and comes back with the hand.
+format_version: 1
+name: manip_reach_far
+description: EE forward past the arm's reach up to the bound; the torso adapts; return
+scene: flat
+duration_s: 25.0
+initial: {mode: manipulation}
+controller:
+  type: wbc
+  wbc:
+    ee_bound_half_extent_m: [0.50, 0.30, 0.30]
+timeline:
+  - {at_s: 0.5, for_s: 11.0, ee_twist: {linear_m_s: [0.05, 0, 0]}}   # 0.55 m asked, 0.50 allowed
+  - {at_s: 13.5, for_s: 10.0, ee_twist: {linear_m_s: [-0.05, 0, 0]}}
+expect:
+  fell: false
+  base_shift_toward_target_m: {min: 0.05}
+  ee_pos_err_max_m: {max: 0.02}
+  qp_fallback_ticks: {max: 0}
+  torque_clipped_ticks: {max: 0}
+  tick_us_median: {max: 100}

@@ -1,0 +1,132 @@
+// The manipulation-mode controller: a reachable end-effector step is tracked in closed loop while
+// the base stays put; the tick allocates nothing; a failing QP triggers the documented fallback.
+#include <gtest/gtest.h>
+
+#include "alloc_counter.h"
+#include "quadarm/sim/simulation.h"
+#include "quadarm/wbc/manipulation_controller.h"
+
+namespace quadarm::wbc {
+namespace {
+
+const std::string kModels = QUADARM_MODELS_DIR;
+
+const model::RobotModel& robot() {
+  static const model::RobotModel model(kModels + "/quadarm.xml");
+  return model;
+}
+
+TEST(ManipulationControllerTest, TracksAReachableEndEffectorStepWhileTheBaseStaysPut) {
+  sim::Simulation sim(kModels + "/scenes/flat.xml", sim::SimConfig{});
+  sim.reset(robot().standPose(), model::VectorV::Zero());
+  ManipulationController controller(robot(), ManipulationConfig{});
+  controller.reset(sim.state());
+  control::JointCommand command;
+  control::OperatorCommand op;
+  op.mode = control::Mode::Manipulation;
+  Eigen::Vector3d ee_start = Eigen::Vector3d::Zero(), base_start = Eigen::Vector3d::Zero();
+  double base_err_max_m = 0.0;
+  // 0.2 s still, 0.6 s at 10 cm/s forward-down (6 cm), then 0.7 s holding.
+  constexpr double kMoveStart_s = 0.2, kMoveEnd_s = 0.8, kEnd_s = 1.5;
+  while (sim.time_s() < kEnd_s - 1e-9) {
+    const double t = sim.time_s();
+    op.ee_twist.setZero();
+    if (t >= kMoveStart_s && t < kMoveEnd_s)
+      op.ee_twist.head<3>() = Eigen::Vector3d(0.08, 0.0, -0.06);
+    controller.compute(sim.state(), op, command);
+    const control::TrackingDiagnostics& d = *controller.tracking();
+    if (t == 0.0) {
+      ee_start = d.ee_pos_m;
+      base_start = d.base_pos_m;
+    }
+    base_err_max_m = std::max(base_err_max_m, (d.base_pos_m - base_start).norm());
+    ASSERT_TRUE(command.tau_ff_Nm.allFinite());
+    ASSERT_TRUE(sim.stepControlPeriod(command)) << sim.counters().fall_reason;
+  }
+  const control::TrackingDiagnostics& d = *controller.tracking();
+  const Eigen::Vector3d expected_ee = ee_start + 0.6 * Eigen::Vector3d(0.08, 0.0, -0.06);
+  EXPECT_LT((d.ee_ref_pos_m - expected_ee).norm(), 1e-6);  // the reference integrated the twist
+  EXPECT_LT((d.ee_pos_m - expected_ee).norm(), 0.003);     // and the hand got there
+  EXPECT_LT(base_err_max_m, 0.003);
+  EXPECT_EQ(controller.counters().qp_fallback_ticks, 0);
+  EXPECT_EQ(sim.counters().torque_clipped_ticks, 0);
+}
+
+TEST(ManipulationControllerTest, TickAllocatesNothing) {
+  ManipulationController controller(robot(), ManipulationConfig{});
+  control::RobotState state;
+  state.q = robot().standPose();
+  controller.reset(state);
+  control::JointCommand command;
+  control::OperatorCommand op;
+  op.ee_twist << 0.05, 0, 0, 0, 0.1, 0;
+  controller.compute(state, op, command);
+  test::AllocationScope scope;
+  for (int i = 0; i < 20; ++i) {
+    state.t_s += 0.002;
+    controller.compute(state, op, command);
+  }
+  EXPECT_EQ(scope.allocations(), 0u);
+}
+
+// Eq. (11) at a state for a given y, clamped to the motor limits: the oracle of the hold fallback.
+control::JointCommand::JointVector torquesOf(const control::RobotState& state, const VectorY& y) {
+  model::RobotDynamics dyn(robot());
+  dyn.update(state.q, state.v);
+  control::JointCommand::JointVector tau =
+      (dyn.M * VarLayout::vdot(y) + dyn.h).tail<control::kNumJoints>();
+  for (int f = 0; f < control::kNumFeet; ++f) {
+    tau -= (dyn.J_foot[f].transpose() * VarLayout::force(y, f)).tail<control::kNumJoints>();
+  }
+  for (int j = 0; j < control::kNumJoints; ++j) {
+    tau[j] = std::clamp(tau[j], -robot().limits(j).tau_max_Nm, robot().limits(j).tau_max_Nm);
+  }
+  return tau;
+}
+
+TEST(ManipulationControllerTest, FailedQpHoldsTheLastSolutionThenDampsToStand) {
+  ManipulationConfig config;
+  config.fallback_hold_ticks = 3;
+  ManipulationController controller(robot(), config);
+  control::RobotState state;
+  state.q = robot().standPose();
+  controller.reset(state);
+  control::JointCommand command;
+  const control::OperatorCommand op;
+  controller.compute(state, op, command);
+  ASSERT_TRUE(controller.tracking()->qp_solved);
+  const VectorY good = controller.lastSolution();
+
+  // The shoulder turning at 1.5 rad/s, beyond its 0.628 rad/s limit: the limit rows are violated
+  // at the unconstrained optimum, so the solver must iterate; with no iterations allowed it
+  // reports MaxIterations.
+  state.v[6 + control::kFirstArmJoint] = 1.5;
+  controller.solverSettings().qp.max_iterations = 0;
+  controller.solverSettings().warm_start = false;
+  for (int k = 1; k <= config.fallback_hold_ticks; ++k) {
+    controller.compute(state, op, command);
+    ASSERT_FALSE(controller.tracking()->qp_solved);
+    EXPECT_STREQ(controller.tracking()->qp_status, "MaxIterations");
+    EXPECT_EQ(controller.counters().qp_fallback_ticks, k);
+    // Holding: the last good y, with torques recomputed from eq. (11) at the current state.
+    EXPECT_TRUE(controller.lastSolution().isApprox(good));
+    EXPECT_LT((command.tau_ff_Nm - torquesOf(state, good)).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_EQ(command.kp_Nm_rad.norm(), 0.0);
+  }
+  controller.compute(state, op, command);  // persisting: damp to the stand pose
+  EXPECT_EQ(controller.counters().qp_fallback_ticks, config.fallback_hold_ticks + 1);
+  EXPECT_TRUE((command.kp_Nm_rad.array() > 0.0).all());
+  EXPECT_TRUE(command.q_ref_rad.isApprox(robot().standPose().tail<control::kNumJoints>()));
+  EXPECT_TRUE(command.tau_ff_Nm.allFinite());
+
+  controller.solverSettings().qp.max_iterations = config.qp_max_iterations;  // it recovers
+  controller.compute(state, op, command);
+  EXPECT_TRUE(controller.tracking()->qp_solved);
+  EXPECT_EQ(command.kp_Nm_rad.norm(), 0.0);
+  for (int j = 0; j < control::kNumJoints; ++j) {
+    EXPECT_LE(std::abs(command.tau_ff_Nm[j]), robot().limits(j).tau_max_Nm);
+  }
+}
+
+}  // namespace
+}  // namespace quadarm::wbc

@@ -1,0 +1,237 @@
+// Each task's rows against its definition, checked through an independent route: MuJoCo's own
+// forward dynamics, eq. (8) evaluated directly, the Taylor prediction of the joint motion, and
+// finite differences of the simulated motion.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include <Eigen/Geometry>
+
+#include "../model/test_configurations.h"
+#include "quadarm/wbc/tasks.h"
+
+namespace quadarm::wbc {
+namespace {
+
+using L = VarLayout;
+
+const model::RobotModel& robot() {
+  static const model::RobotModel model(std::string(QUADARM_MODELS_DIR) + "/quadarm.xml");
+  return model;
+}
+
+VectorY randomY(std::mt19937& rng) {
+  std::normal_distribution<double> normal(0.0, 1.0);
+  VectorY y;
+  for (int i = 0; i < L::kSize; ++i) y[i] = normal(rng) * (i < L::kForceStart ? 5.0 : 50.0);
+  return y;
+}
+
+class TasksTest : public ::testing::Test {
+ protected:
+  model::RobotDynamics dyn{robot()};
+  std::mt19937 rng{7};
+};
+
+TEST_F(TasksTest, DynamicsRowsHoldForMujocosForwardDynamicsUnderContactForces) {
+  const mjModel& m = robot().mj();
+  model::MjDataPtr d = model::makeData(&m);
+  qp::Task task = makeTask("dynamics", kDynamicsRows, 0);
+  for (int c = 0; c < 10; ++c) {
+    const model::VectorQ q = test::randomConfiguration(robot(), rng);
+    const model::VectorV v = test::randomVelocity(rng);
+    const VectorY y_forces = randomY(rng);
+    dyn.update(q, v);
+    // Apply lambda at the feet as generalised forces J_c^T lambda, with zero torque: MuJoCo's
+    // qacc must satisfy the floating-base rows [M_b, -J_cb^T] [qacc; lambda] = -h_b.
+    mju_copy(d->qpos, q.data(), control::kNq);
+    mju_copy(d->qvel, v.data(), control::kNv);
+    model::VectorV generalized = model::VectorV::Zero();
+    for (int f = 0; f < control::kNumFeet; ++f) {
+      generalized += dyn.J_foot[f].transpose() * L::force(y_forces, f);
+    }
+    mju_copy(d->qfrc_applied, generalized.data(), control::kNv);
+    mj_forward(&m, d.get());
+    VectorY y = y_forces;
+    L::vdot(y) = Eigen::Map<const model::VectorV>(d->qacc);
+    updateDynamicsTask(dyn, task);
+    const Eigen::VectorXd residual = task.A * y - task.b;
+    EXPECT_LT(residual.cwiseAbs().maxCoeff(), 1e-7 * std::max(1.0, task.b.cwiseAbs().maxCoeff()));
+  }
+}
+
+TEST_F(TasksTest, TorqueLimitRowsAreEquationEightAgainstTheLimits) {
+  qp::Task task = makeTask("torque", 0, kTorqueLimitRows);
+  for (int c = 0; c < 10; ++c) {
+    const model::VectorQ q = test::randomConfiguration(robot(), rng);
+    const model::VectorV v = test::randomVelocity(rng);
+    dyn.update(q, v);
+    updateTorqueLimitTask(dyn, task);
+    const VectorY y = randomY(rng);
+    // Eq. (8) directly: tau = M_j vdot + h_j - J_cj^T lambda.
+    Eigen::Matrix<double, control::kNumJoints, 1> tau =
+        (dyn.M * L::vdot(y) + dyn.h).tail<control::kNumJoints>();
+    for (int f = 0; f < control::kNumFeet; ++f) {
+      tau -= (dyn.J_foot[f].transpose() * L::force(y, f)).tail<control::kNumJoints>();
+    }
+    const Eigen::VectorXd slack = task.f - task.D * y;  // >= 0 where the row is met
+    for (int j = 0; j < control::kNumJoints; ++j) {
+      const double limit = robot().limits(j).tau_max_Nm;
+      EXPECT_NEAR(slack[j], limit - tau[j], 1e-8 * std::max(1.0, std::abs(tau[j])));
+      EXPECT_NEAR(slack[control::kNumJoints + j], limit + tau[j],
+                  1e-8 * std::max(1.0, std::abs(tau[j])));
+    }
+  }
+}
+
+TEST_F(TasksTest, FrictionRowsAreThePyramidAndSwingFeetCarryNothing) {
+  qp::Task task = makeTask("friction", 0, kFrictionRows);
+  Contacts contacts;
+  contacts.stance = {true, false, true, true};
+  contacts.normal[2] = Eigen::Vector3d(0.0, std::sin(0.35), std::cos(0.35));  // a 20 deg slope
+  const FrictionParams params{0.5, 5.0, 300.0};
+  updateFrictionTask(contacts, params, task);
+  for (int f : {0, 2}) {
+    const Eigen::Vector3d n = contacts.normal[f];
+    const auto rows = [&](const Eigen::Vector3d& force) {
+      VectorY y = VectorY::Zero();
+      L::force(y, f) = force;
+      return Eigen::VectorXd(task.D.middleRows<kFrictionRowsPerFoot>(kFrictionRowsPerFoot * f) * y -
+                             task.f.segment<kFrictionRowsPerFoot>(kFrictionRowsPerFoot * f));
+    };
+    std::normal_distribution<double> normal(0.0, 1.0);
+    for (int k = 0; k < 20; ++k) {
+      // A random tangent direction: the pyramid contains the cone of slope mu (its inscribed
+      // circle) and lies inside the cone of slope mu * sqrt(2).
+      const Eigen::Vector3d t =
+          n.cross(Eigen::Vector3d(normal(rng), normal(rng), normal(rng))).normalized();
+      EXPECT_LE(rows(100.0 * n + 0.99 * 0.5 * 100.0 * t).maxCoeff(), 0.0);
+      EXPECT_GT(rows(100.0 * n + 1.5 * 0.5 * 100.0 * t).maxCoeff(), 0.0);
+    }
+    EXPECT_NEAR(rows(2.0 * n)[0], 3.0, 1e-12);     // 3 N short of the minimum normal force
+    EXPECT_NEAR(rows(310.0 * n)[5], 10.0, 1e-12);  // 10 N above the maximum
+    EXPECT_GT(rows(-10.0 * n).maxCoeff(), 0.0);    // pulling on the ground is never allowed
+  }
+  // Swing foot FR: any non-zero force violates a row; zero meets them all with equality.
+  VectorY y = VectorY::Zero();
+  const auto swing_rows = [&] {
+    return Eigen::VectorXd(task.D.middleRows<kFrictionRowsPerFoot>(kFrictionRowsPerFoot) * y -
+                           task.f.segment<kFrictionRowsPerFoot>(kFrictionRowsPerFoot));
+  };
+  EXPECT_EQ(swing_rows().cwiseAbs().maxCoeff(), 0.0);
+  L::force(y, 1) = Eigen::Vector3d(0.0, 0.0, 1e-3);
+  EXPECT_GT(swing_rows().maxCoeff(), 0.0);
+}
+
+TEST_F(TasksTest, JointLimitBoundsStopTheTaylorPredictionAtTheLimit) {
+  qp::Task task = makeTask("joint_limits", 0, kJointLimitRows);
+  const JointLimitParams params{0.002, 4.0};
+  const double dt = params.lookahead_k * params.control_dt_s;
+  for (int c = 0; c < 10; ++c) {
+    const model::VectorQ q = test::randomConfiguration(robot(), rng);
+    const model::VectorV v = test::randomVelocity(rng);
+    updateJointLimitTask(robot(), q, v, params, task);
+    for (int j = 0; j < control::kNumJoints; ++j) {
+      const model::JointLimits& lim = robot().limits(j);
+      const double upper = task.f[j];
+      const double lower = -task.f[control::kNumJoints + j];
+      const double qj = q[7 + j], qdj = v[6 + j];
+      // At the upper bound, the prediction reaches the position limit or the speed limit exactly,
+      // and exceeds neither.
+      const double q_pred = qj + qdj * dt + 0.5 * upper * dt * dt;
+      const double qd_pred = qdj + upper * dt;
+      EXPECT_TRUE(!lim.position_limited || q_pred <= lim.q_max_rad + 1e-9) << robot().jointName(j);
+      EXPECT_LE(qd_pred, lim.qd_max_rad_s + 1e-9);
+      const bool touches = std::abs(qd_pred - lim.qd_max_rad_s) < 1e-9 ||
+                           (lim.position_limited && std::abs(q_pred - lim.q_max_rad) < 1e-9);
+      EXPECT_TRUE(touches) << robot().jointName(j);
+      const double q_pred_low = qj + qdj * dt + 0.5 * lower * dt * dt;
+      EXPECT_TRUE(!lim.position_limited || q_pred_low >= lim.q_min_rad - 1e-9);
+      EXPECT_GE(qdj + lower * dt, -lim.qd_max_rad_s - 1e-9);
+      // The rows act on that joint's acceleration alone.
+      EXPECT_EQ(task.D.row(j).cwiseAbs().sum(), 1.0);
+      EXPECT_EQ(task.D(j, L::jointVdot(j)), 1.0);
+      EXPECT_EQ(task.D(control::kNumJoints + j, L::jointVdot(j)), -1.0);
+    }
+  }
+}
+
+// Integrates the robot-only model for one small step with acceleration vdot and returns the new
+// dynamics: used to check that a task's solution produces the commanded acceleration.
+void stepWith(const model::VectorQ& q, const model::VectorV& v, const model::VectorV& vdot,
+              double dt, model::RobotDynamics& out) {
+  model::VectorQ q1 = q;
+  const model::VectorV v_mid = v + 0.5 * dt * vdot;
+  mj_integratePos(&robot().mj(), q1.data(), v_mid.data(), dt);
+  out.update(q1, v + dt * vdot);
+}
+
+TEST_F(TasksTest, EndEffectorRowsProduceTheCommandedAcceleration) {
+  qp::Task task = makeTask("ee", kPoseRows, 0);
+  model::RobotDynamics after(robot());
+  const PoseGains gains{1000, 75, 1000, 75};
+  for (int c = 0; c < 5; ++c) {
+    const model::VectorQ q = test::randomConfiguration(robot(), rng);
+    const model::VectorV v = 0.3 * test::randomVelocity(rng);
+    dyn.update(q, v);
+    PoseReference ref;
+    ref.pos_m = dyn.ee_pos_m + Eigen::Vector3d(0.01, -0.02, 0.005);
+    ref.R = Eigen::AngleAxisd(0.05, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix() *
+            dyn.ee_R;
+    updateEndEffectorTask(dyn, v, ref, gains, task);
+    // Any vdot meeting the rows gives the commanded EE acceleration: check by stepping forward.
+    const model::VectorV vdot =
+        task.A.leftCols<L::kNumVdot>().completeOrthogonalDecomposition().solve(task.b);
+    const Eigen::Matrix<double, 6, 1> commanded =
+        poseAcceleration(ref, gains, dyn.ee_pos_m, dyn.ee_R, dyn.J_ee * v);
+    constexpr double dt = 1e-6;
+    stepWith(q, v, vdot, dt, after);
+    const model::VectorV v1 = v + dt * vdot;
+    const Eigen::Matrix<double, 6, 1> measured = (after.J_ee * v1 - dyn.J_ee * v) / dt;
+    EXPECT_LT((measured - commanded).cwiseAbs().maxCoeff(), 1e-3 * std::max(1.0, commanded.norm()))
+        << "config " << c;
+  }
+}
+
+TEST_F(TasksTest, BasePoseRowsProduceTheCommandedAcceleration) {
+  qp::Task task = makeTask("base", kPoseRows, 0);
+  model::RobotDynamics after(robot());
+  const PoseGains gains{400, 100, 400, 100};
+  for (int c = 0; c < 5; ++c) {
+    const model::VectorQ q = test::randomConfiguration(robot(), rng);
+    const model::VectorV v = 0.3 * test::randomVelocity(rng);
+    dyn.update(q, v);
+    PoseReference ref;
+    ref.pos_m = dyn.base_pos_m + Eigen::Vector3d(0.0, 0.01, -0.02);
+    ref.R = Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitY()).toRotationMatrix() * dyn.base_R;
+    updateBasePoseTask(dyn, v, ref, gains, task);
+    model::VectorV vdot = model::VectorV::Zero();
+    vdot.head<6>() = task.b;  // J_b = [I 0]: the rows fix the base accelerations directly
+    EXPECT_LT((task.A.leftCols<L::kNumVdot>() * vdot - task.b).norm(), 1e-12);
+    const Eigen::Matrix<double, 6, 1> commanded =
+        poseAcceleration(ref, gains, dyn.base_pos_m, dyn.base_R, dyn.J_base * v);
+    constexpr double dt = 1e-6;
+    stepWith(q, v, vdot, dt, after);
+    const Eigen::Matrix<double, 6, 1> measured =
+        (after.J_base * (v + dt * vdot) - dyn.J_base * v) / dt;
+    EXPECT_LT((measured - commanded).cwiseAbs().maxCoeff(), 1e-3 * std::max(1.0, commanded.norm()));
+  }
+}
+
+TEST_F(TasksTest, ContactRowsAreZeroForSwingFeet) {
+  qp::Task task = makeTask("contacts", kContactRows, 0);
+  const model::VectorQ q = test::randomConfiguration(robot(), rng);
+  const model::VectorV v = test::randomVelocity(rng);
+  dyn.update(q, v);
+  Contacts contacts;
+  contacts.stance = {true, true, false, true};
+  updateContactTask(dyn, contacts, task);
+  EXPECT_EQ(task.A.middleRows<3>(6).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(task.b.segment<3>(6).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_TRUE((task.A.block<3, 24>(0, 0).isApprox(dyn.J_foot[0])));
+  EXPECT_TRUE(task.b.segment<3>(9).isApprox(-dyn.Jdot_v_foot[3]));
+  EXPECT_EQ(task.A.rightCols<L::kNumForces>().cwiseAbs().maxCoeff(), 0.0);
+}
+
+}  // namespace
+}  // namespace quadarm::wbc
