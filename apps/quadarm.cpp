@@ -3,16 +3,20 @@
 // 2 bad input (the message names the file, the field, the expected and the found value).
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "quadarm/app/hqp_dump.h"
 #include "quadarm/app/input_error.h"
 #include "quadarm/app/run.h"
 #include "quadarm/app/scenario.h"
 #include "quadarm/model/robot_model.h"
+#include "quadarm/render/render_error.h"    // --video (issue 5)
+#include "quadarm/render/video_recorder.h"  // --video (issue 5)
 
 namespace {
 
@@ -67,9 +71,21 @@ int info(const std::string& model_path, bool as_json) {
 }
 
 int run(const std::string& scenario_path, std::optional<double> duration_s,
-        const std::string& metrics_path, const std::string& log_path, unsigned seed) {
+        const std::string& metrics_path, const std::string& log_path, unsigned seed,
+        const std::string& video_path, const std::string& dump_dir, long dump_every) {
   const quadarm::app::Scenario scenario = quadarm::app::loadScenario(scenario_path);
   quadarm::app::RunOptions options;
+  std::unique_ptr<quadarm::app::HqpDump> dump;
+  if (!dump_dir.empty()) {
+    dump = std::make_unique<quadarm::app::HqpDump>(dump_dir, dump_every);
+    options.observers.push_back(dump.get());
+  }
+  // --video (issue 5): set up before the run, so a bad path or a missing ffmpeg fails first.
+  std::unique_ptr<quadarm::render::VideoRecorder> video;
+  if (!video_path.empty()) {
+    video = std::make_unique<quadarm::render::VideoRecorder>(video_path);
+    options.observers.push_back(video.get());
+  }
   options.duration_s = duration_s;
   options.metrics_path = metrics_path;
   options.log_path = log_path;
@@ -85,6 +101,8 @@ int run(const std::string& scenario_path, std::optional<double> duration_s,
             << " us\n";
   if (!metrics_path.empty()) std::cout << "metrics: " << metrics_path << "\n";
   if (!log_path.empty()) std::cout << "log: " << log_path << "\n";
+  if (dump) std::cout << "hqp dumps: " << dump->filesWritten() << " files in " << dump_dir << "\n";
+  if (video) std::cout << "video: " << video_path << " (" << video->framesWritten() << " frames)\n";
   for (const std::string& f : result.failed_expectations) std::cout << "FAILED " << f << "\n";
   if (!result.passed()) return kExitExpectationFailed;
   std::cout << "all " << scenario.expect.size() << " expectations met\n";
@@ -104,7 +122,7 @@ int main(int argc, char** argv) {
   info_cmd->add_option("--model", model_path, "Robot MJCF file")->capture_default_str();
   info_cmd->add_flag("--json", as_json, "Print JSON");
 
-  std::string scenario_path, metrics_path, log_path;
+  std::string scenario_path, metrics_path, log_path, video_path;
   std::optional<double> duration_s;
   unsigned seed = 0;
   bool headless = false;
@@ -117,6 +135,14 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--metrics", metrics_path, "Write the metrics JSON here");
   run_cmd->add_option("--log", log_path, "Write the CSV log here");
   run_cmd->add_option("--seed", seed, "Random seed, recorded in the metrics");
+  run_cmd->add_option("--video", video_path, "Render an MP4 video (30 fps, headless) here");
+  std::string dump_dir;
+  long dump_every = 1;
+  run_cmd->add_option("--dump-hqp", dump_dir, "Write the solved HQPs as problem files into DIR");
+  run_cmd
+      ->add_option("--dump-every", dump_every,
+                   "With --dump-hqp: every Nth tick (failed ticks always)")
+      ->check(CLI::PositiveNumber);
 
   try {
     app.parse(argc, argv);
@@ -128,11 +154,15 @@ int main(int argc, char** argv) {
   }
   try {
     if (*info_cmd) return info(model_path, as_json);
-    return run(scenario_path, duration_s, metrics_path, log_path, seed);
+    return run(scenario_path, duration_s, metrics_path, log_path, seed, video_path, dump_dir,
+               dump_every);
   } catch (const quadarm::app::InputError& e) {
     std::cerr << "quadarm: " << e.what() << "\n";
     return kExitBadInput;
   } catch (const quadarm::model::ModelError& e) {
+    std::cerr << "quadarm: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const quadarm::render::RenderError& e) {  // --video (issue 5): no GL or no ffmpeg
     std::cerr << "quadarm: " << e.what() << "\n";
     return kExitBadInput;
   }

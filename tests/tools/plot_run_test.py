@@ -1,0 +1,143 @@
+"""tools/plot_run on a logged run: every figure of its list is written as a readable, non-blank
+PNG when the log has its columns, and skipped with a note naming them when it does not."""
+import csv
+import json
+import math
+import os
+import unittest
+
+from tool_support import CLI, PLOT_RUN, STAND, is_png, read_png, run, temp_dir, temp_dir_for_class
+
+FIGURES = ("ee_position.png", "base_position.png", "tracking_errors.png", "contact_forces.png",
+           "gait.png", "torques.png", "tick_times.png")
+# Figures drawn from columns every log has (base pose, joint q and q_ref, applied torques).
+ALWAYS = ("base_position.png", "tracking_errors.png", "torques.png")
+
+
+def check_png(test, path):
+    test.assertTrue(os.path.isfile(path), path)
+    test.assertGreater(os.path.getsize(path), 5000, path)
+    test.assertTrue(is_png(path), path)
+    image = read_png(path)
+    test.assertGreater(image.shape[0], 200, path)
+    test.assertGreater(image.shape[1], 400, path)
+    test.assertGreater(image[..., :3].std(), 0.02, f"{path} looks blank")
+
+
+def plot(log, out, *extra):
+    return run([PLOT_RUN, log, "--out", out, "--quadarm", CLI, *extra])
+
+
+def add_tracking_columns(src, dst):
+    """The log with the columns a tracking controller adds (names of app/csv_log.cpp), filled with
+    a smooth synthetic motion, where the log lacks them."""
+    with open(src, newline="") as f:
+        rows = list(csv.reader(f))
+    header, data = rows[0], rows[1:]
+    t_col = header.index("t_s")
+    extra = {}
+    for frame in ("ee_ref", "ee", "base_ref", "base"):
+        lag = 0.02 if frame in ("ee", "base") else 0.0
+        for i, a in enumerate("xyz"):
+            extra[f"{frame}_{a}_m"] = lambda t, i=i, lag=lag: 0.5 + 0.1 * math.sin(t - lag + i)
+        for i, a in enumerate(("rx", "ry", "rz")):
+            extra[f"{frame}_{a}_rad"] = lambda t, i=i, lag=lag: 0.1 * math.sin(2 * t - lag + i)
+    for k, foot in enumerate(("FL", "FR", "HL", "HR")):
+        # A trot: diagonal pairs alternate every 0.25 s.
+        stance = lambda t, k=k: (int(t / 0.25) + (k in (1, 2))) % 2 == 0
+        extra[f"foot_{foot}_fx_N"] = lambda t, s=stance: 5.0 if s(t) else 0.0
+        extra[f"foot_{foot}_fy_N"] = lambda t, s=stance: -3.0 if s(t) else 0.0
+        extra[f"foot_{foot}_fz_N"] = lambda t, s=stance: 150.0 if s(t) else 0.0
+    extra["tick_us"] = lambda t: 40.0 + 10.0 * math.sin(50 * t)
+    extra = {name: f for name, f in extra.items() if name not in header}
+    with open(dst, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(header + list(extra))
+        for row in data:
+            t = float(row[t_col])
+            w.writerow(row + [f(t) for f in extra.values()])
+
+
+class PlotRunTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.dir = temp_dir_for_class(cls)
+        cls.log = os.path.join(cls.dir, "stand.csv")
+        r = run([CLI, "run", STAND, "--headless", "--duration", "1", "--log", cls.log])
+        # --duration 1 cuts stand short of its sim_time_s expectation: exit 1 is a complete run.
+        assert r.returncode in (0, 1), r.stderr
+        cls.full_log = os.path.join(cls.dir, "stand_full.csv")
+        add_tracking_columns(cls.log, cls.full_log)
+
+    def test_logged_run_gives_every_figure_or_a_note_naming_its_columns(self):
+        out = os.path.join(temp_dir(self), "plots")
+        r = plot(self.log, out)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        lines = r.stdout.splitlines()
+        for name in FIGURES:
+            path = os.path.join(out, name)
+            if f"wrote {path}" in lines:
+                check_png(self, path)
+            else:
+                skip = [l for l in lines if l.startswith(f"skipped {name}: the log has no column")]
+                self.assertEqual(len(skip), 1, f"{name}: neither written nor skipped:\n{r.stdout}")
+                self.assertFalse(os.path.exists(path))
+        for name in ALWAYS:
+            self.assertIn(f"wrote {os.path.join(out, name)}", lines)
+
+    def test_log_with_tracking_columns_gives_every_figure(self):
+        out = os.path.join(temp_dir(self), "plots")
+        r = plot(self.full_log, out)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertNotIn("skipped", r.stdout)
+        for name in FIGURES:
+            self.assertIn(f"wrote {os.path.join(out, name)}", r.stdout.splitlines())
+            check_png(self, os.path.join(out, name))
+        self.assertEqual(sorted(os.listdir(out)), sorted(FIGURES))
+
+    def test_limits_file_from_quadarm_info(self):
+        d = temp_dir(self)
+        limits = os.path.join(d, "info.json")
+        info = run([CLI, "info", "--json"])
+        self.assertEqual(info.returncode, 0, info.stderr)
+        with open(limits, "w") as f:
+            f.write(info.stdout)
+        r = run([PLOT_RUN, self.log, "--out", os.path.join(d, "plots"), "--limits", limits])
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertNotIn("no limits", r.stdout)
+        check_png(self, os.path.join(d, "plots", "torques.png"))
+
+    def test_a_repeated_column_plots_the_last_and_says_so(self):
+        d = temp_dir(self)
+        log = os.path.join(d, "repeated.csv")
+        with open(log, "w") as f:
+            f.write("t_s,base_x_m,base_y_m,base_z_m,base_x_m\n")
+            for k in range(100):
+                f.write(f"{k * 0.002},0.0,0.0,0.42,{k * 0.001}\n")
+        r = plot(log, os.path.join(d, "plots"))
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("note: column base_x_m appears more than once: the last is plotted",
+                      r.stdout.splitlines())
+        check_png(self, os.path.join(d, "plots", "base_position.png"))
+
+    def test_bad_inputs_exit_2_naming_the_file(self):
+        d = temp_dir(self)
+        r = run([PLOT_RUN, os.path.join(d, "missing.csv")])
+        self.assertEqual(r.returncode, 2)
+        self.assertEqual(r.stderr.strip(), f"plot_run: {os.path.join(d, 'missing.csv')}: file not found")
+        bad = os.path.join(d, "bad.csv")
+        with open(bad, "w") as f:
+            f.write("t_s,base_x_m\n0.0,0.1\n0.002,abc\n")
+        r = run([PLOT_RUN, bad, "--out", os.path.join(d, "plots")])
+        self.assertEqual(r.returncode, 2)
+        self.assertIn(f"{bad}:3: expected numbers", r.stderr)
+        limits = os.path.join(d, "limits.json")
+        with open(limits, "w") as f:
+            json.dump({"joints": [{"name": "FL_hip_joint"}]}, f)
+        r = run([PLOT_RUN, self.log, "--out", os.path.join(d, "plots"), "--limits", limits])
+        self.assertEqual(r.returncode, 2)
+        self.assertIn(f"plot_run: {limits}: expected `quadarm info --json` output", r.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main()
