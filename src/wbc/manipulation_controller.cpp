@@ -29,8 +29,7 @@ ManipulationController::ManipulationController(const model::RobotModel& model,
 
 void ManipulationController::reset(const control::RobotState& state) {
   counters_ = control::ControllerCounters{};
-  model::VectorQ q = state.q;
-  q.segment<4>(3).normalize();
+  const model::VectorQ q = model::withUnitQuaternion(state.q);
   dyn_.update(q, state.v);
   ee_ref_.reset(dyn_.ee_pos_m, dyn_.ee_R);
   base_ref_ = PoseReference{};
@@ -89,13 +88,8 @@ void ManipulationController::dampToStand(control::JointCommand& command) const {
 void ManipulationController::compute(const control::RobotState& state,
                                      const control::OperatorCommand& op,
                                      control::JointCommand& command) {
-  if (!control::isFinite(state)) {
-    ++counters_.nonfinite_state_ticks;
-    writeSafeCommand(command);
-    return;
-  }
-  model::VectorQ q = state.q;
-  q.segment<4>(3).normalize();
+  if (guardNonFiniteState(state, counters_, command)) return;
+  const model::VectorQ q = model::withUnitQuaternion(state.q);
   dyn_.update(q, state.v);
   ee_ref_.integrate(op.ee_twist, config_.control_dt_s);
   buildLevels(q, state.v);

@@ -14,13 +14,8 @@ void StandController::reset(const control::RobotState&) {
 
 void StandController::compute(const control::RobotState& state, const control::OperatorCommand&,
                               control::JointCommand& command) {
-  if (!control::isFinite(state)) {
-    ++counters_.nonfinite_state_ticks;
-    writeSafeCommand(command);
-    return;
-  }
-  model::VectorQ q = state.q;
-  q.segment<4>(3).normalize();
+  if (guardNonFiniteState(state, counters_, command)) return;
+  const model::VectorQ q = model::withUnitQuaternion(state.q);
   dyn_.update(q, state.v);
 
   // Gravity feed-forward: tau = h_j - J_cj^T lambda with each foot carrying a quarter of the

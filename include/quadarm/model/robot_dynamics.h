@@ -25,6 +25,12 @@ using Vector6d = Eigen::Matrix<double, 6, 1>;
 using VectorV = Eigen::Matrix<double, kNv, 1>;
 using VectorQ = Eigen::Matrix<double, kNq, 1>;
 
+// q with its base quaternion normalised (a measured or integrated q drifts off unit length).
+inline VectorQ withUnitQuaternion(VectorQ q) {
+  q.segment<4>(3).normalize();
+  return q;
+}
+
 class RobotDynamics {
  public:
   explicit RobotDynamics(const RobotModel& model);
