@@ -14,9 +14,9 @@
 //
 // Feasible by construction: a point y*(t) meets every row (stance forces inside their cones, one on
 // a cone edge; swing forces 0), every task's target is its value at y*(t), and a few torque and
-// joint-acceleration limits sit within a small, time-varying margin of y*(t). The solver's point
-// differs from y* (the last level leaves freedom), and 5-15 rows end up active (counter
-// active_rows, level 1 rows at their bound at the solution).
+// joint-acceleration limits sit within a small, time-varying margin of y*(t) (zero half the time).
+// The solver's point differs from y* (the last level leaves freedom), and 5-15 rows end up active
+// (counter active_rows, level 1 rows at their bound at the solution).
 //
 // BM_Hqp_LocoManipulation, BM_Hqp_Manipulation: a control loop. The data (mass matrix, Jacobians,
 // y*, margins) move smoothly with time, one problem per 2 ms tick over a 2 s periodic trajectory,
@@ -63,7 +63,7 @@ constexpr int kTicks = 1000;            // 2 s trajectory, periodic
 constexpr double kBaseFreq_Hz = 0.5;    // every frequency is a multiple: the trajectory is periodic
 constexpr int kIndependent = 64;
 constexpr int kTightTorques = 3;  // torque limits near y*
-constexpr int kTightJoints = 4;   // joint-acceleration limits near y*
+constexpr int kTightJoints = 6;   // joint-acceleration limits near y*
 
 class Rng {
  public:
@@ -104,7 +104,7 @@ struct Scenario {
   VectorXd h, y0;
   std::vector<Wave> y_wave, margin_wave;
   Wave matrix_wave;
-  VectorXd loose;  // margins of the limits far from y*: torques (18), then joint hi/lo (2 x 18)
+  VectorXd loose;   // margins of the limits far from y*: torques (18), then joint hi/lo (2 x 18)
   VectorXd offset;  // added to the last level's target (zero: reachable)
 };
 
@@ -201,7 +201,8 @@ std::vector<Task> problemAt(const Scenario& s, double t) {
   const VectorXd tau = T * y + s.h.tail(kJoints);
   VectorXd tau_max(kJoints), hi(kJoints), lo(kJoints);
   for (int j = 0; j < kJoints; ++j) {
-    const double margin = j < kTightTorques ? 1.0 + s.margin_wave[j].at(t) : s.loose(j);  // N m
+    // N m; the tight ones sit exactly at y* half of the time
+    const double margin = j < kTightTorques ? std::max(0.0, s.margin_wave[j].at(t)) : s.loose(j);
     tau_max(j) = std::abs(tau(j)) + margin;
   }
   t1.D.middleRows(row, kJoints) = T;
@@ -212,7 +213,8 @@ std::vector<Task> problemAt(const Scenario& s, double t) {
   row += kJoints;
   for (int j = 0; j < kJoints; ++j) {
     const int tight = j - (kJoints - kTightJoints);  // the last joints, alternating sides
-    const double near = tight >= 0 ? 0.1 * (1.0 + s.margin_wave[kTightTorques + tight].at(t)) : 0.0;
+    const double near =
+        tight >= 0 ? 0.1 * std::max(0.0, s.margin_wave[kTightTorques + tight].at(t)) : 0.0;
     hi(j) = y(kBase + j) + (tight >= 0 && j % 2 == 0 ? near : s.loose(kJoints + j));  // rad/s^2
     lo(j) = y(kBase + j) - (tight >= 0 && j % 2 == 1 ? near : s.loose(2 * kJoints + j));
   }

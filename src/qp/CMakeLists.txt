@@ -30,7 +30,8 @@ target_compile_options(quadarm_qp_checked
 file(GLOB QUADARM_QP_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/qp/*.cpp)
 add_executable(qp_tests ${QUADARM_QP_TEST_SOURCES})
 target_link_libraries(qp_tests PRIVATE quadarm_qp_checked quadarm_test_support GTest::gtest_main)
-target_compile_definitions(qp_tests PRIVATE QUADARM_HQP_SOLVE="$<TARGET_FILE:hqp_solve>")
+target_compile_definitions(qp_tests PRIVATE QUADARM_HQP_SOLVE="$<TARGET_FILE:hqp_solve>"
+                                           QUADARM_QP_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/qp/data")
 add_dependencies(qp_tests hqp_solve)
 gtest_discover_tests(qp_tests DISCOVERY_TIMEOUT 60)
 

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
-#include <utility>
 
 #include "quadarm/qp/finite.h"
 
@@ -172,8 +171,7 @@ QpStatus HqpSolver::solveSlackQp(int p, const Task& task,
   const int hard_rows = ineq_offset_[p];
   const int rows = hard_rows + l;
   // Variables [z (nz); w (l)], y = base + Z z. Objective |M z - r|^2 + |w|^2 with M = A Z
-  // (m x nz), r = b - A base: H = blockdiag(2 M^T M, 2 I), g = [-2 M^T r; 0]. H is singular on
-  // null(M): DenseQpSolver's proximal rounds handle that without perturbing the optimum. The
+  // (m x nz), r = b - A base: H = blockdiag(2 M^T M + delta I, 2 I), g = [-2 M^T r; 0]. The
   // bounds w >= 0 are left out: they are implied at the optimum (w_i = max(0, D_i y - f_i)).
   auto r = residual_.head(m);
   r = task.b;
@@ -183,6 +181,11 @@ QpStatus HqpSolver::solveSlackQp(int p, const Task& task,
   auto H = sq_h_.topLeftCorner(nx, nx);
   H.setZero();
   H.topLeftCorner(nz, nz).noalias() = 2.0 * M.transpose() * M;
+  // Tikhonov term delta |z|^2 (METHOD.md: regularise lightly where Z^T A^T A Z is singular). The
+  // proximal rounds alone are exact but crawl along directions of tiny curvature, which real
+  // ticks have (limits-only levels); delta is relative to the curvature of the objective.
+  const double curvature = std::max(2.0, nz > 0 ? H.diagonal().head(nz).maxCoeff() : 0.0);
+  H.diagonal().head(nz).array() += settings_.slack_regularisation * curvature;
   H.bottomRightCorner(l, l).diagonal().setConstant(2.0);
   auto g = sq_g_.head(nx);
   g.head(nz).noalias() = -2.0 * M.transpose() * r;
@@ -195,20 +198,27 @@ QpStatus HqpSolver::solveSlackQp(int p, const Task& task,
   auto d = sq_d_.head(rows);
   d.noalias() = d_all_.topRows(rows) * base;
   d = f_fold_.head(rows) - d;
-  // A row whose normal is orthogonal to range(Z) (up to round-off) cannot be moved by z, and
-  // holds at base. Its z-part is round-off: zero it, so it is not mistaken for a direction.
+  // A row whose normal is orthogonal to range(Z) (up to round-off) cannot be moved by z: its
+  // z-part is round-off, zero it so it is not mistaken for a direction. If it is violated at the
+  // base point, no z can fix it: the QP is infeasible (the base of an unverified level).
   const double dep_tol = settings_.qp.dependence_tolerance;
+  const double base_norm = base.norm();
   for (int i = 0; i < hard_rows; ++i) {
-    if (C.row(i).head(nz).norm() <= dep_tol * d_norms_(i)) {
-      C.row(i).head(nz).setZero();
-      d(i) = std::max(d(i), 0.0);
+    if (C.row(i).head(nz).norm() > dep_tol * d_norms_(i)) continue;
+    C.row(i).head(nz).setZero();
+    const double tol =
+        settings_.qp.feasibility_tolerance * (std::abs(f_fold_(i)) + d_norms_(i) * base_norm);
+    if (d(i) < -tol) {
+      dg.solve_time_us += microsecondsSince(start);
+      return QpStatus::Infeasible;
     }
+    d(i) = std::max(d(i), 0.0);
   }
   const std::span<const int> warm =
       settings_.warm_start ? std::span<const int>(warm_slack_[p]) : std::span<const int>();
   // Tolerances on the scale of the rows and bounds the reduced ones were computed from.
   auto bound_scale = sq_scale_.head(rows);
-  bound_scale = f_fold_.head(rows).cwiseAbs() + base.norm() * d_norms_.head(rows);
+  bound_scale = f_fold_.head(rows).cwiseAbs() + base_norm * d_norms_.head(rows);
   slack_qp_.settings() = settings_.qp;
   const QpStatus st = slack_qp_.solve(H, g, sq_a_.topLeftCorner(0, nx), sq_b_.head(0), C, d, warm,
                                       QpRowScales{d_norms_.head(rows), bound_scale});

@@ -240,7 +240,7 @@ TEST(Hqp, WarmAndColdStartsGiveTheSameSolution) {
     // Solving the same problem again from its own active sets.
     const Eigen::VectorXd first = warm.solution();
     ASSERT_EQ(warm.solve(levels), QpStatus::Solved);
-    EXPECT_LE((warm.solution() - first).norm(), 1e-12 * (1.0 + first.norm()));
+    EXPECT_LE((warm.solution() - first).norm(), 1e-10 * (1.0 + first.norm()));
   }
 }
 

@@ -114,8 +114,8 @@ class DenseQpSolver {
   double eps_ = 0.0;
   bool is_setup_ = false;
 
-  Eigen::MatrixXd L_;            // max_vars^2: Cholesky factor of H (+ eps I), in place
-  Eigen::MatrixXd J_;            // max_vars^2: L^-T
+  Eigen::MatrixXd L_;  // max_vars^2: Cholesky factor of H (+ eps I), in place
+  Eigen::MatrixXd J_;  // max_vars^2: L^-T
   int max_eq_ = 0, max_ineq_ = 0;
   Eigen::VectorXd c_norms_;      // max_ineq
   Eigen::VectorXd bound_scale_;  // max_ineq

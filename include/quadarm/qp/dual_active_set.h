@@ -11,8 +11,9 @@
 //         C y <= d (mi rows)    y_unc is its unconstrained minimiser.
 //
 // Constraints are passed as A: me x nl, C: mi x nl (column-major: C y is one fast product; the row
-// of a constraint entering the active set is gathered once). Equality rows that are linearly dependent on earlier ones (in the metric
-// of J) are skipped and reported Infeasible only if their residual is not zero at the end.
+// of a constraint entering the active set is gathered once). Equality rows that are linearly
+// dependent on earlier ones (in the metric of J) are skipped and reported Infeasible only if their
+// residual is not zero at the end.
 //
 // Everything is sized in setup(); solve() allocates nothing.
 #include <span>
@@ -101,7 +102,7 @@ class DualActiveSet {
   Eigen::MatrixXd R_;           // max_free x max_free, upper triangular k x k block in use
   Eigen::VectorXd y_;           // max_lift
   Eigen::VectorXd z_;           // max_lift, primal step direction
-  Eigen::VectorXd row_;        // max_lift, the row being added, contiguous
+  Eigen::VectorXd row_;         // max_lift, the row being added, contiguous
   Eigen::VectorXd d_;           // max_free, J^T n of the row being added
   Eigen::VectorXd r_;           // max_free, dual step direction R^-1 d1
   Eigen::VectorXd u_;           // max_free, multipliers of the active rows (>= 0 for inequalities)

@@ -10,7 +10,8 @@
 //   y_p = y_{p-1} + Z z*,  Z_p = Z N(A_p Z)   (N: pivoted-QR null-space basis),
 //   f_p <- max(f_p, D_p y_p) (the optimal slack folded into the bound, kept hard below).
 //
-// Each level is solved exactly (no weights, no 1e-3 tolerances). The slack problem's optimum has
+// Each level is solved exactly (no weights, no 1e-3 tolerances; the slack QPs alone carry a 1e-10
+// Tikhonov term, see HqpSettings::slack_regularisation). The slack problem's optimum has
 // zero slack and the least-squares equality residual whenever the level's "hard" problem (its
 // inequalities hard, its equalities at their least-squares optimum within Z) is feasible, and then
 // any feasible point will do. So the solver first takes the least-squares steps of all levels
@@ -44,6 +45,11 @@ struct HqpSettings {
   bool warm_start = true;  // start each level from its active set of the previous solve()
   // Rank threshold of the null-space QR, relative to the largest row norm of the level's A.
   double rank_threshold = 1e-10;
+  // The slack QPs (only where a level's hard problem is infeasible) add delta |z|^2 to the level's
+  // objective, delta = this times the largest curvature of the objective (>= 2, that of |w|^2):
+  // it changes the optimal values by about delta |z|^2, and bounds the solution where the
+  // objective is flat along some direction.
+  double slack_regularisation = 1e-10;
   QpSettings qp;  // tolerances and caps of every level's QP
 };
 
@@ -62,7 +68,9 @@ struct LevelDiagnostics {
 class HqpSolver {
  public:
   // num_vars: n. shapes: the rows of A and D of each level (N >= 1 levels). Reserves all memory:
-  // O(n^2 + n * sum(l_p) + (n + max l_p)^2) doubles. Resets the warm starts.
+  // O(n^2 sum(m_p) / 2 + n sum(l_p) + (n + max l_p)^2) doubles (the first term: one QR object
+  // per level and possible rank above, so that rank changes never reallocate; about 0.5 MB for
+  // the robot's stacks). Resets the warm starts.
   void setup(int num_vars, const std::vector<LevelShape>& shapes);
 
   // levels: N tasks with exactly the setup() shapes and n columns. Allocates nothing.
@@ -122,8 +130,8 @@ class HqpSolver {
   Eigen::VectorXd w_star_;  // sum(l_p): optimal slacks, at each level's own solution
   Eigen::VectorXd coords_;  // n: least-squares steps since y_base_, in Q-coordinates
   Eigen::VectorXd y_, y_base_, y_ls_, y_qp_, residual_, ay_;
-  Eigen::MatrixXd empty_a_;   // 0 x n
-  Eigen::VectorXd empty_b_;   // 0
+  Eigen::MatrixXd empty_a_;  // 0 x n
+  Eigen::VectorXd empty_b_;  // 0
 
   // Slack QP data, sized for the largest level: nx = n + max l_p variables.
   Eigen::MatrixXd sq_h_, sq_c_, sq_a_, sq_m_;

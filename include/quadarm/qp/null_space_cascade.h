@@ -11,12 +11,14 @@
 // n - c_p columns of one orthogonal matrix Q = (all reflectors of all levels, level p's acting on
 // coordinates c_p..n-1), and (A_p Z_p)^T is obtained by applying the higher levels' reflectors to
 // A_p^T as in one Householder QR of [A_0^T ... A_{N-1}^T] with pivoting restricted to each level.
-// This costs about half of forming each Z_p and each product A_p Z_p explicitly. Not an SVD: the
+// This costs about half of forming each Z_p and each product A_p Z_p explicitly (levels with as
+// many rows as half the variables are the exception: for them Z_p is formed). Not an SVD: the
 // pivoted QR reveals the rank of these small matrices reliably and costs a fraction.
 //
 // The factorisation depends on the A_p only; the least-squares steps for any residuals follow
-// cheaply in the coordinates of Q. Every QR runs on a fixed-size buffer (n x m_p, zero-padded), so
-// nothing changes size when the ranks change: after setup(), nothing allocates.
+// cheaply in the coordinates of Q. Every QR runs on a decomposition object made in setup() for its
+// exact size (one per possible nz), so nothing changes size when the ranks change: after setup(),
+// nothing allocates.
 #include <span>
 #include <vector>
 
@@ -72,12 +74,21 @@ class NullSpaceCascade {
   struct Level {
     int m = 0;
     int rank = 0;
-    int offset = 0;                                  // c_p
-    Eigen::MatrixXd mt;                              // n x m: (A_p Z_p)^T in Q-coordinates, padded
-    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr;  // of mt
-    Eigen::MatrixXd lt;                              // m x m: [R11 R12]^T, padded
-    Eigen::HouseholderQR<Eigen::MatrixXd> ls_qr;     // of lt, when rank < m
-    Eigen::VectorXd c;                               // m
+    int offset = 0;      // c_p
+    int nz = 0;          // columns of Z_p
+    Eigen::MatrixXd mt;  // n x m: (A_p Z_p)^T in Q-coordinates (nz rows)
+    // One decomposition per possible nz (n + 1 of them, made in setup()): the one in use always
+    // has the size of its input, so a change of rank above never reallocates.
+    std::vector<Eigen::ColPivHouseholderQR<Eigen::MatrixXd>> qrs;
+    const Eigen::ColPivHouseholderQR<Eigen::MatrixXd>& qr() const { return qrs[nz]; }
+    Eigen::MatrixXd lt;                           // m x m: [R11 R12]^T, padded
+    Eigen::HouseholderQR<Eigen::MatrixXd> ls_qr;  // of lt, when rank < m
+    Eigen::VectorXd c;                            // m
+    // A level with many rows (m >= n/2, e.g. a regularisation task on all of y) is not carried
+    // through the higher levels' reflectors (that would cost about as much as forming Q^T): its
+    // (A_p Z_p)^T is formed from Z_p when its turn comes.
+    bool formed = false;
+    const Eigen::MatrixXd* A = nullptr;  // the level's A during a factorisation
   };
   // v <- Q_j v, Q_j = the reflectors of level j (acting on coordinates c_j..n-1). v: n x k.
   template <typename Derived>
@@ -87,8 +98,11 @@ class NullSpaceCascade {
   int last_ = -1;
   int end_offset_ = 0;  // c_N
   std::vector<Level> levels_;
-  Eigen::MatrixXd stacked_;  // n x sum(m_p): A_p^T of the levels below the current one, transformed
-  std::vector<int> col_offset_;
+  Eigen::MatrixXd stacked_;         // n x sum(m_p) of the carried levels: their A_p^T, transformed
+  std::vector<int> col_offset_;     // first column of a carried level in stacked_
+  std::vector<int> cols_after_;     // first column in stacked_ of the carried levels below level p
+  Eigen::MatrixXd z_work_;          // n x n: Z_p of a formed level
+  mutable Eigen::VectorXd y_work_;  // n
 };
 
 }  // namespace quadarm::qp
