@@ -15,10 +15,11 @@ controller:
 timeline:
   - {at_s: 0.5, for_s: 11.0, ee_twist: {linear_m_s: [0.05, 0, 0]}}   # 0.55 m asked, 0.50 allowed
   - {at_s: 13.5, for_s: 10.0, ee_twist: {linear_m_s: [-0.05, 0, 0]}}
+# Speed is measured, not asserted: tick_us_median is in the metrics and bench/wbc_bench (these
+# scenarios also run in the test suite, where a timing threshold would only measure the machine).
 expect:
   fell: false
   base_shift_toward_target_m: {min: 0.05}
   ee_pos_err_max_m: {max: 0.02}
   qp_fallback_ticks: {max: 0}
   torque_clipped_ticks: {max: 0}
-  tick_us_median: {max: 100}

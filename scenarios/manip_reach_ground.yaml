@@ -19,6 +19,8 @@ timeline:
   - {at_s: 3.5, for_s: 6.5, ee_twist: {linear_m_s: [0, 0, -0.1]}}   # the bound stops it at 3 cm
   - {at_s: 12.0, for_s: 6.0, ee_twist: {linear_m_s: [0, 0, 0.1]}}
   - {at_s: 18.0, for_s: 3.0, ee_twist: {linear_m_s: [0, 0, 0.095], angular_rad_s: [0, -0.5236, 0]}}
+# Speed is measured, not asserted: tick_us_median is in the metrics and bench/wbc_bench (these
+# scenarios also run in the test suite, where a timing threshold would only measure the machine).
 expect:
   fell: false
   ee_min_z_m: {max: 0.05}
@@ -26,4 +28,3 @@ expect:
   ee_pos_err_max_m: {max: 0.02}
   qp_fallback_ticks: {max: 0}
   torque_clipped_ticks: {max: 0}
-  tick_us_median: {max: 100}

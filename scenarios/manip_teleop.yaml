@@ -33,6 +33,8 @@ timeline:
   - {at_s: 42.5, for_s: 2.0, ee_twist: {angular_rad_s: [0, 0, -0.15]}}
   - {at_s: 44.5, for_s: 2.0, ee_twist: {angular_rad_s: [0, 0, -0.15]}}
   - {at_s: 46.5, for_s: 2.0, ee_twist: {angular_rad_s: [0, 0, 0.15]}}
+# Speed is measured, not asserted: tick_us_median is in the metrics and bench/wbc_bench (these
+# scenarios also run in the test suite, where a timing threshold would only measure the machine).
 expect:
   fell: false
   ee_pos_err_max_m: {max: 0.01}
@@ -42,4 +44,3 @@ expect:
   ee_target_reachable_fraction: {min: 1.0}
   qp_fallback_ticks: {max: 0}
   torque_clipped_ticks: {max: 0}
-  tick_us_median: {max: 100}
