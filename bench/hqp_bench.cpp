@@ -39,6 +39,7 @@
 #include <benchmark/benchmark.h>
 
 #include "quadarm/qp/hqp.h"
+#include "random_problems.h"
 
 namespace {
 
@@ -65,24 +66,8 @@ constexpr int kIndependent = 64;
 constexpr int kTightTorques = 3;  // torque limits near y*
 constexpr int kTightJoints = 6;   // joint-acceleration limits near y*
 
-class Rng {
- public:
-  explicit Rng(unsigned seed) : gen_(seed) {}
-  double normal() { return normal_(gen_); }
-  double uniform(double lo, double hi) {
-    return std::uniform_real_distribution<double>(lo, hi)(gen_);
-  }
-  MatrixXd gaussian(int rows, int cols) {
-    MatrixXd M(rows, cols);
-    for (int j = 0; j < cols; ++j)
-      for (int i = 0; i < rows; ++i) M(i, j) = normal();
-    return M;
-  }
-
- private:
-  std::mt19937 gen_;
-  std::normal_distribution<double> normal_{0.0, 1.0};
-};
+// The qp tests' random source: the same generator and fill order, so the same problems.
+using quadarm::qp::test::Rng;
 
 // A random signal a sin(2 pi f t + phase), f a multiple of the base frequency.
 struct Wave {

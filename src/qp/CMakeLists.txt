@@ -35,6 +35,8 @@ target_compile_definitions(qp_tests PRIVATE QUADARM_HQP_SOLVE="$<TARGET_FILE:hqp
 add_dependencies(qp_tests hqp_solve)
 gtest_discover_tests(qp_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(hqp_bench ${PROJECT_SOURCE_DIR}/bench/hqp_bench.cpp)
+add_executable(hqp_bench ${PROJECT_SOURCE_DIR}/bench/hqp_bench.cpp
+                         ${PROJECT_SOURCE_DIR}/tests/qp/random_problems.cpp)
+target_include_directories(hqp_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/qp)
 target_link_libraries(hqp_bench PRIVATE quadarm_qp benchmark::benchmark)
 set_target_properties(hqp_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
