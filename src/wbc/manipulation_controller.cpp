@@ -133,7 +133,6 @@ void ManipulationController::compute(const control::RobotState& state,
       break;
     }
   }
-  tracking_.fallback_active = !solved;
 }
 
 }  // namespace quadarm::wbc

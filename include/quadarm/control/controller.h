@@ -32,10 +32,9 @@ struct TrackingDiagnostics {
   Eigen::Matrix3d base_R = Eigen::Matrix3d::Identity();
   std::array<Eigen::Vector3d, kNumFeet> foot_pos_m{};
   std::array<Eigen::Vector3d, kNumFeet> foot_force_N{};  // the controller's contact forces
-  bool qp_solved = true;                                 // the whole-body QP solved this tick
+  bool qp_solved = true;  // the whole-body QP solved this tick (false: the fallback acted)
   const char* qp_status = "Solved";  // the solver's status name (static storage)
   int qp_failed_level = -1;          // first level that did not solve (0-based), -1 when all did
-  bool fallback_active = false;
 };
 
 class Controller {
