@@ -44,7 +44,12 @@
 -->
 <mujoco model="quadarm">
   <compiler angle="radian" inertiafromgeom="auto"/>
-  <option timestep="0.001" integrator="Euler"/>
+  <!-- Elliptic friction cones: the physical (circular) Coulomb cone, not MuJoCo's default pyramid
+       |f1| + |f2| <= mu f_n (a diamond that a square controller pyramid overreaches at its corners).
+       impratio 10 makes the frictional constraints ten times stiffer than the normal ones, so a
+       foot below its friction limit sticks instead of creeping (at impratio 1 the soft friction
+       constraint trades slip for force); the slide limit itself is unchanged. -->
+  <option timestep="0.001" integrator="Euler" cone="elliptic" impratio="10"/>
 
   <visual>
     <global offwidth="1280" offheight="720"/>

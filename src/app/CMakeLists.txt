@@ -3,6 +3,7 @@ add_library(quadarm_app
   controller_factory.cpp
   csv_log.cpp
   hqp_dump.cpp
+  limit_metrics.cpp
   metrics.cpp
   output_file.cpp
   run.cpp

@@ -14,8 +14,9 @@ const char* const kBaseV[6] = {"base_vx_m_s",   "base_vy_m_s",   "base_vz_m_s",
 
 }  // namespace
 
-CsvLog::CsvLog(const std::string& path, const model::RobotModel& model, bool tracking)
-    : file_(path, "--log"), tracking_(tracking) {
+CsvLog::CsvLog(const std::string& path, const model::RobotModel& model,
+               const control::TrackingDiagnostics* tracking)
+    : file_(path, "--log"), tracking_(tracking != nullptr) {
   std::ofstream& out = file_.stream();
   out << "t_s";
   for (const char* c : kBaseQ) out << ',' << c;
@@ -28,7 +29,7 @@ CsvLog::CsvLog(const std::string& path, const model::RobotModel& model, bool tra
     for (int j = 0; j < control::kNumJoints; ++j)
       out << ',' << groups[g] << model.jointName(j) << units[g];
   }
-  out << ",tick_us";
+  out << ",tick_us,joint_speed_over,joint_pos_over,torque_step_max_frac";
   if (tracking_) {
     // The measured base position is already in q's columns (base_x_m ...): only its rotation here.
     for (const char* frame : {"ee_ref", "ee", "base_ref", "base"}) {
@@ -46,13 +47,16 @@ CsvLog::CsvLog(const std::string& path, const model::RobotModel& model, bool tra
         out << ",foot_" << model::kFootNames[f] << '_' << axis << "_m";
     }
     out << ",qp_failed_level";
+    for (int p = 0; p < tracking->num_levels; ++p) out << ",slack_" << tracking->level_names[p];
+    out << ",ee_cmd_vx_m_s,ee_cmd_vy_m_s,ee_cmd_vz_m_s,ee_ref_vx_m_s,ee_ref_vy_m_s,ee_ref_vz_m_s"
+           ",ee_refused_m,ee_refused_rad,ee_at_boundary";
   }
   out << '\n';
 }
 
 void CsvLog::write(const control::RobotState& state, const control::JointCommand& command,
                    const control::JointCommand::JointVector& applied_tau_Nm, double tick_us,
-                   const control::TrackingDiagnostics* tracking) {
+                   const control::TrackingDiagnostics* tracking, const LimitTick& limits) {
   std::ofstream& out = file_.stream();
   out << state.t_s;
   for (int i = 0; i < control::kNq; ++i) out << ',' << state.q[i];
@@ -62,7 +66,8 @@ void CsvLog::write(const control::RobotState& state, const control::JointCommand
   for (const auto* c : columns) {
     for (int j = 0; j < control::kNumJoints; ++j) out << ',' << (*c)[j];
   }
-  out << ',' << tick_us;
+  out << ',' << tick_us << ',' << limits.joint_speed_over << ',' << limits.joint_pos_over << ','
+      << limits.torque_step_max_frac;
   if (tracking_ && tracking != nullptr) {
     const auto position = [&](const Eigen::Vector3d& p) {
       out << ',' << p.x() << ',' << p.y() << ',' << p.z();
@@ -84,6 +89,11 @@ void CsvLog::write(const control::RobotState& state, const control::JointCommand
     for (const Eigen::Vector3d& p : tracking->foot_pos_m)
       out << ',' << p.x() << ',' << p.y() << ',' << p.z();
     out << ',' << tracking->qp_failed_level;
+    for (int p = 0; p < tracking->num_levels; ++p) out << ',' << tracking->level_slack[p];
+    for (int i = 0; i < 3; ++i) out << ',' << tracking->ee_cmd_twist[i];
+    for (int i = 0; i < 3; ++i) out << ',' << tracking->ee_ref_twist[i];
+    out << ',' << tracking->ee_refused_m << ',' << tracking->ee_refused_rad << ','
+        << tracking->ee_at_boundary;
   }
   out << '\n';
 }

@@ -36,6 +36,38 @@ const std::vector<MetricInfo>& metricCatalogue() {
       {"base_shift_toward_target_m", false, "base displacement toward a target beyond reach (m)"},
       {"ee_min_z_m", false, "lowest end-effector height (m)"},
       {"foot_slip_max_m", false, "largest horizontal sliding of a foot on the ground (m)"},
+      {"tick_cpu_us_median", false, "median controller time per tick, thread CPU time (us)"},
+      {"tick_cpu_us_p99", false, "99th percentile controller thread CPU time per tick (us)"},
+      {"tick_cpu_us_p999", false, "99.9th percentile controller thread CPU time per tick (us)"},
+      {"tick_cpu_us_max", false, "maximum controller thread CPU time per tick (us)"},
+      {"torque_saturated_ticks", false,
+       "ticks where the controller's eq. (11) torque exceeded a motor limit before any clamp"},
+      {"friction_violation_ticks", false,
+       "ticks where a commanded stance force left the controller's friction pyramid or bounds"},
+      {"self_collision_ticks", false, "control periods in which the arm touched the trunk or a leg"},
+      {"joint_speed_over_limit_ticks", false,
+       "ticks with a joint over 105 % of its speed limit (outside push windows)"},
+      {"joint_speed_over_limit_push_ticks", false,
+       "the same within 0.5 s after a push starts"},
+      {"joint_speed_max_frac", false, "largest |qd| / qd_max of any joint"},
+      {"joint_pos_over_limit_ticks", false,
+       "ticks with a joint beyond its range (outside push windows)"},
+      {"joint_pos_over_limit_push_ticks", false, "the same within 0.5 s after a push starts"},
+      {"torque_chatter_ticks", false,
+       "ticks where a joint's torque changed by > 10 % of its limit, no contact change"},
+      {"torque_step_max_frac", false, "largest tick-to-tick torque change / limit"},
+      {"foot_slip_path_m", false,
+       "largest sliding path length of one foot while touching the ground (m)"},
+      {"slack_max_physics", false, "largest slack norm of the physics level (scaled rows)"},
+      {"slack_max_contacts", false, "largest residual of the no-contact-motion level (m/s^2)"},
+      {"slack_max_joint_limits", false, "largest slack norm of the joint-limit level (scaled)"},
+      {"slack_max_safe_set", false, "largest slack norm of the base safe-set level"},
+      {"slack_max_end_effector", false, "largest slack norm of the end-effector level"},
+      {"slack_max_base_pose", false, "largest slack norm of the base-pose level"},
+      {"slack_max_regularisation", false, "largest slack norm of the regularisation level"},
+      {"ee_cmd_refused_max_m", false,
+       "largest integral of |v_cmd - v_ref| over one operator command, linear (m)"},
+      {"ee_cmd_refused_max_rad", false, "the same for the angular part (rad)"},
   };
   return catalogue;
 }
@@ -57,6 +89,7 @@ Percentiles percentiles(std::vector<double> samples) {
   };
   p.median = at(0.5);
   p.p99 = at(0.99);
+  p.p999 = at(0.999);
   p.max = samples.back();
   return p;
 }

@@ -1,6 +1,7 @@
 #include "quadarm/app/run.h"
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <memory>
 #include <ostream>
@@ -10,6 +11,7 @@
 #include "quadarm/app/controller_factory.h"
 #include "quadarm/app/csv_log.h"
 #include "quadarm/app/input_error.h"
+#include "quadarm/app/limit_metrics.h"
 #include "quadarm/app/output_file.h"
 #include "quadarm/app/scenario_setup.h"
 #include "quadarm/app/timeline.h"
@@ -24,6 +26,13 @@ constexpr double kProgressEvery_s = 2.0;  // wall-clock seconds between progress
 
 double seconds(Clock::duration d) {
   return std::chrono::duration<double>(d).count();
+}
+
+// This thread's CPU time (us): what the controller itself cost, whatever else the machine runs.
+double threadCpu_us() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e6 + ts.tv_nsec * 1e-3;
 }
 
 // Tilt of the trunk from upright: the angle between its z axis and world z (rad).
@@ -78,7 +87,7 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
     metrics_file = std::make_unique<OutputFile>(options.metrics_path, "--metrics");
   std::unique_ptr<CsvLog> log;
   if (!options.log_path.empty()) {
-    log = std::make_unique<CsvLog>(options.log_path, robot, scenario.controller.type == "wbc");
+    log = std::make_unique<CsvLog>(options.log_path, robot, controller->tracking());
   }
 
   const model::VectorQ q0 = initialPose(scenario, robot);
@@ -88,21 +97,30 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
   for (RunObserver* o : options.observers) o->onStart(sim, *controller);
 
   const long ticks = static_cast<long>(std::ceil(duration_s / sim.controlPeriod_s() - 1e-9));
-  std::vector<double> tick_us;
+  std::vector<double> tick_us, tick_cpu_us;
   tick_us.reserve(ticks);
+  tick_cpu_us.reserve(ticks);
   control::JointCommand command;
   double drift_xy_m = 0.0;
   double tilt_max_rad = 0.0;
 
+  std::vector<double> push_starts_s;
+  for (const TimelineEvent& e : scenario.timeline) {
+    if (e.kind == TimelineEvent::Kind::Push) push_starts_s.push_back(e.push.start_s);
+  }
+  LimitMetrics limit_metrics(robot, push_starts_s);
   std::unique_ptr<TrackingMetrics> tracking_metrics;
   const Clock::time_point start = Clock::now();
   Clock::time_point last_progress = start;
   for (long k = 0; k < ticks; ++k) {
     const control::RobotState state = sim.state();
     const control::OperatorCommand& op = timeline.at(state.t_s);
+    const double cpu0_us = threadCpu_us();
     const Clock::time_point t0 = Clock::now();
     controller->compute(state, op, command);
     tick_us.push_back(seconds(Clock::now() - t0) * 1e6);
+    tick_cpu_us.push_back(threadCpu_us() - cpu0_us);
+    const LimitTick& limit_tick = limit_metrics.update(sim, state, command, controller->tracking());
     if (const control::TrackingDiagnostics* tracking = controller->tracking()) {
       if (!tracking_metrics) {
         tracking_metrics = std::make_unique<TrackingMetrics>(robot);
@@ -115,7 +133,8 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
     tilt_max_rad = std::max(tilt_max_rad, tilt_rad(state));
     const bool upright = sim.stepControlPeriod(command);
     if (log)
-      log->write(state, command, sim.appliedTorque(), tick_us.back(), controller->tracking());
+      log->write(state, command, sim.appliedTorque(), tick_us.back(), controller->tracking(),
+                 limit_tick);
     for (RunObserver* o : options.observers) o->onControlPeriod(sim, *controller);
     if (options.progress != nullptr && seconds(Clock::now() - last_progress) > kProgressEvery_s) {
       last_progress = Clock::now();
@@ -145,12 +164,21 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
   m["tick_us_median"] = tick.median;
   m["tick_us_p99"] = tick.p99;
   m["tick_us_max"] = tick.max;
+  const Percentiles cpu = percentiles(tick_cpu_us);
+  m["tick_cpu_us_median"] = cpu.median;
+  m["tick_cpu_us_p99"] = cpu.p99;
+  m["tick_cpu_us_p999"] = cpu.p999;
+  m["tick_cpu_us_max"] = cpu.max;
   m["torque_clipped_ticks"] = sc.torque_clipped_ticks;
   m["nonfinite_state_ticks"] = cc.nonfinite_state_ticks;
   m["qp_fallback_ticks"] = cc.qp_fallback_ticks;
+  m["torque_saturated_ticks"] = cc.torque_saturated_ticks;
+  m["friction_violation_ticks"] = cc.friction_violation_ticks;
+  m["self_collision_ticks"] = sc.self_collision_ticks;
   m["base_z_min_m"] = sc.base_z_min_m;
   m["base_drift_xy_m"] = drift_xy_m;
   m["base_tilt_max_rad"] = tilt_max_rad;
+  limit_metrics.write(m);
   if (tracking_metrics) tracking_metrics->write(m);
   result.failed_expectations = checkExpectations(scenario.expect, m);
 

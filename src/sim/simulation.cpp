@@ -1,6 +1,9 @@
 #include "quadarm/sim/simulation.h"
 
+#include "quadarm/model/robot_model.h"
+
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace quadarm::sim {
@@ -38,14 +41,82 @@ Simulation::Simulation(const std::string& scene_path, const SimConfig& config)
   trunk_body_ = mj_name2id(model_.get(), mjOBJ_BODY, "trunk");
   if (trunk_body_ < 0) throw model::ModelError(scene_path + ": body 'trunk' not found");
   guarded_body_.assign(model_->nbody, 0);
+  arm_body_.assign(model_->nbody, 0);
   for (int b = 0; b < model_->nbody; ++b) {
     const char* name = mj_id2name(model_.get(), mjOBJ_BODY, b);
-    guarded_body_[b] = (b == trunk_body_ || startsWith(name, "arm_")) ? 1 : 0;
+    arm_body_[b] = startsWith(name, "arm_") ? 1 : 0;
+    guarded_body_[b] = (b == trunk_body_ || arm_body_[b]) ? 1 : 0;
+  }
+  for (int f = 0; f < control::kNumFeet; ++f) {
+    const std::string name = std::string(model::kFootNames[f]) + "_foot";
+    foot_geoms_[f] = mj_name2id(model_.get(), mjOBJ_GEOM, name.c_str());
+    if (foot_geoms_[f] < 0) throw model::ModelError(scene_path + ": geom '" + name + "' not found");
+  }
+  enableArmSelfCollision();
+  if (!config.payload_body.empty()) {
+    const int body = mj_name2id(model_.get(), mjOBJ_BODY, config.payload_body.c_str());
+    if (body < 0) {
+      throw std::invalid_argument("payload: unknown body '" + config.payload_body + "'");
+    }
+    if (!(config.payload_mass_kg >= 0.0) || !std::isfinite(config.payload_mass_kg)) {
+      throw std::invalid_argument("payload: mass must be finite and >= 0");
+    }
+    // A point mass at the body's centre of mass adds to its mass and nothing to its inertia
+    // about that point; mj_setConst recomputes the derived constants (subtree masses, ...).
+    model_->body_mass[body] += config.payload_mass_kg;
+    model::MjDataPtr scratch = model::makeData(model_.get());
+    mj_setConst(model_.get(), scratch.get());
   }
   for (int j = 0; j < control::kNumJoints; ++j) {
     tau_max_[j] =
         std::min(-model_->actuator_ctrlrange[2 * j], model_->actuator_ctrlrange[2 * j + 1]);
   }
+}
+
+void Simulation::enableArmSelfCollision() {
+  // The robot's geoms collide only with the terrain (robot contype 1, conaffinity 0). Here the
+  // arm's geoms also get contype bit 2 and the trunk's and legs' geoms conaffinity bit 2, so the
+  // arm collides with the rest of the robot but not with itself, and legs not with each other.
+  // MuJoCo still skips a body and its parent (the arm's base on the trunk).
+  for (int g = 0; g < model_->ngeom; ++g) {
+    const int body = model_->geom_bodyid[g];
+    if (model_->body_rootid[body] == 0) continue;  // terrain
+    if (arm_body_[body]) {
+      model_->geom_contype[g] |= 2;
+    } else {
+      model_->geom_conaffinity[g] |= 2;
+    }
+  }
+}
+
+bool Simulation::selfCollisionNow() const {
+  for (int i = 0; i < data_->ncon; ++i) {
+    const mjContact& c = data_->contact[i];
+    const int b1 = model_->geom_bodyid[c.geom1];
+    const int b2 = model_->geom_bodyid[c.geom2];
+    if (model_->body_rootid[b1] == 0 || model_->body_rootid[b2] == 0) continue;
+    if (arm_body_[b1] != arm_body_[b2]) return true;
+  }
+  return false;
+}
+
+bool Simulation::footInContact(int foot) const {
+  const int geom = foot_geoms_[foot];
+  for (int i = 0; i < data_->ncon; ++i) {
+    const mjContact& c = data_->contact[i];
+    if (c.geom1 == geom || c.geom2 == geom) return true;
+  }
+  return false;
+}
+
+double Simulation::terrainFrictionMin() const {
+  double mu = std::numeric_limits<double>::infinity();
+  for (int g = 0; g < model_->ngeom; ++g) {
+    if (model_->body_rootid[model_->geom_bodyid[g]] != 0) continue;
+    if (model_->geom_contype[g] == 0 && model_->geom_conaffinity[g] == 0) continue;  // visual
+    mu = std::min(mu, model_->geom_friction[3 * g]);
+  }
+  return mu;
 }
 
 void Simulation::reset(const Eigen::Matrix<double, control::kNq, 1>& q0,
@@ -116,6 +187,7 @@ void Simulation::checkFall() {
 
 bool Simulation::stepControlPeriod(const control::JointCommand& command) {
   bool clipped = false;
+  bool self_collision = false;
   control::JointCommand::JointVector q, qd;
   for (int step = 0; step < steps_per_control_; ++step) {
     for (int j = 0; j < control::kNumJoints; ++j) {
@@ -135,8 +207,10 @@ bool Simulation::stepControlPeriod(const control::JointCommand& command) {
     applyPushes();
     mj_step(model_.get(), data_.get());
     checkFall();
+    self_collision = self_collision || selfCollisionNow();
   }
   ++counters_.control_ticks;
+  if (self_collision) ++counters_.self_collision_ticks;
   if (clipped) ++counters_.torque_clipped_ticks;
   return !counters_.fell;
 }

@@ -55,50 +55,64 @@ void updateContactTask(const model::RobotDynamics& dyn, const Contacts& contacts
   }
 }
 
+double inscribedPyramidSlope(double mu) {
+  // A facet pair |t_i.f| <= s n.f on each of two orthogonal tangents: the pyramid's corners are at
+  // s sqrt(2) n.f from the normal, so s = mu / sqrt(2) keeps the whole pyramid inside the cone.
+  return mu / std::sqrt(2.0);
+}
+
 void updateFrictionTask(const Contacts& contacts, const FrictionParams& params, qp::Task& task) {
   task.D.setZero();
+  task.f.setZero();
+  const double scale = 1.0 / params.f_max_N;  // rows in fractions of the full normal force
+  const double slope = inscribedPyramidSlope(params.mu);
   for (int f = 0; f < kNumFeet; ++f) {
+    if (!contacts.stance[f]) continue;  // swing: zero rows; the force is pinned by equalities
     const int row = kFrictionRowsPerFoot * f;
     const int col = L::forceStart(f);
-    if (!contacts.stance[f]) {
-      // Swing: -0 <= lambda <= 0, as +-I rows.
-      task.D.block<3, 3>(row, col).setIdentity();
-      task.D.block<3, 3>(row + 3, col) = -Eigen::Matrix3d::Identity();
-      task.f.segment<kFrictionRowsPerFoot>(row).setZero();
-      continue;
-    }
     const Eigen::Vector3d n = contacts.normal[f].normalized();
     // Tangents: any orthonormal pair perpendicular to n.
     const Eigen::Vector3d helper =
         std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
     const Eigen::Vector3d t1 = n.cross(helper).normalized();
     const Eigen::Vector3d t2 = n.cross(t1);
-    const double mu = params.mu;
-    task.D.block<1, 3>(row + 0, col) = -n.transpose();  // -n.f <= -f_min
-    task.D.block<1, 3>(row + 1, col) = (t1 - mu * n).transpose();
-    task.D.block<1, 3>(row + 2, col) = (-t1 - mu * n).transpose();
-    task.D.block<1, 3>(row + 3, col) = (t2 - mu * n).transpose();
-    task.D.block<1, 3>(row + 4, col) = (-t2 - mu * n).transpose();
-    task.D.block<1, 3>(row + 5, col) = n.transpose();  // n.f <= f_max
-    task.f.segment<kFrictionRowsPerFoot>(row) << -params.f_min_N, 0, 0, 0, 0, params.f_max_N;
+    task.D.block<1, 3>(row + 0, col) = -scale * n.transpose();  // -n.f <= -f_min
+    task.D.block<1, 3>(row + 1, col) = scale * (t1 - slope * n).transpose();
+    task.D.block<1, 3>(row + 2, col) = scale * (-t1 - slope * n).transpose();
+    task.D.block<1, 3>(row + 3, col) = scale * (t2 - slope * n).transpose();
+    task.D.block<1, 3>(row + 4, col) = scale * (-t2 - slope * n).transpose();
+    task.D.block<1, 3>(row + 5, col) = scale * n.transpose();  // n.f <= f_max * ramp
+    const double f_max = std::max(params.f_min_N, params.f_max_N * contacts.force_max_scale[f]);
+    task.f.segment<kFrictionRowsPerFoot>(row) << -scale * params.f_min_N, 0, 0, 0, 0,
+        scale * f_max;
+  }
+}
+
+void updateSwingForceTask(const Contacts& contacts, qp::Task& task) {
+  task.A.setZero();
+  task.b.setZero();
+  for (int f = 0; f < kNumFeet; ++f) {
+    if (contacts.stance[f]) continue;
+    task.A.block<3, 3>(3 * f, L::forceStart(f)).setIdentity();
   }
 }
 
 void updateTorqueLimitTask(const model::RobotDynamics& dyn, qp::Task& task) {
-  // tau = S y + h_j with S = [M_j, -J_cj^T].
+  // tau = S y + h_j with S = [M_j, -J_cj^T]; row j divided by tau_max_j.
   auto upper = task.D.topRows<kNumJoints>();
   upper.leftCols<L::kNumVdot>() = dyn.M.bottomRows<kNumJoints>();
   for (int f = 0; f < kNumFeet; ++f) {
     upper.middleCols<3>(L::forceStart(f)) = -dyn.J_foot[f].rightCols<kNumJoints>().transpose();
   }
-  task.D.bottomRows<kNumJoints>() = -task.D.topRows<kNumJoints>();
   const model::RobotModel& model = dyn.model();
   for (int j = 0; j < kNumJoints; ++j) {
     const double tau_max = model.limits(j).tau_max_Nm;
     const double h_j = dyn.h[L::kBaseDofs + j];
-    task.f[j] = tau_max - h_j;
-    task.f[kNumJoints + j] = tau_max + h_j;
+    upper.row(j) /= tau_max;
+    task.f[j] = (tau_max - h_j) / tau_max;
+    task.f[kNumJoints + j] = (tau_max + h_j) / tau_max;
   }
+  task.D.bottomRows<kNumJoints>() = -task.D.topRows<kNumJoints>();
 }
 
 void updateJointLimitTask(const model::RobotModel& model, const model::VectorQ& q,
@@ -110,25 +124,96 @@ void updateJointLimitTask(const model::RobotModel& model, const model::VectorQ& 
     const double qj = q[7 + j];
     const double qdj = v[L::kBaseDofs + j];
     // Speed limits reached within dt.
-    double upper = (lim.qd_max_rad_s - qdj) / dt;
-    double lower = (-lim.qd_max_rad_s - qdj) / dt;
+    const double upper_speed = (lim.qd_max_rad_s - qdj) / dt;
+    const double lower_speed = (-lim.qd_max_rad_s - qdj) / dt;
+    double upper = upper_speed;
+    double lower = lower_speed;
     if (lim.position_limited) {
       // q + qd dt + qdd dt^2 / 2 stays inside [q_min, q_max] (eq. 14-15).
       upper = std::min(upper, 2.0 / (dt * dt) * (lim.q_max_rad - qj - qdj * dt));
       lower = std::max(lower, 2.0 / (dt * dt) * (lim.q_min_rad - qj - qdj * dt));
     }
-    task.D(j, L::jointVdot(j)) = 1.0;
-    task.f[j] = upper;
-    task.D(kNumJoints + j, L::jointVdot(j)) = -1.0;
-    task.f[kNumJoints + j] = -lower;
+    // Each box alone is never empty; their intersection is when the position bound on one side
+    // lies beyond the speed bound on the other (past a limit, or racing toward it). Then return
+    // as fast as the speed limit allows: the speed bound on the far side wins.
+    if (upper < lower) {
+      if (upper < lower_speed) upper = lower;  // past q_max: come back at up to -qd_max
+      else lower = upper;                      // past q_min: come back at up to +qd_max
+    }
+    const double scale = dt / lim.qd_max_rad_s;  // 1 / (qd_max / dt)
+    task.D(j, L::jointVdot(j)) = scale;
+    task.f[j] = scale * upper;
+    task.D(kNumJoints + j, L::jointVdot(j)) = -scale;
+    task.f[kNumJoints + j] = -scale * lower;
+  }
+}
+
+void updateBaseSafeSetTask(const model::RobotDynamics& dyn, const model::VectorV& v,
+                           const Contacts& contacts, const SafeSetParams& params, qp::Task& task) {
+  task.D.setZero();
+  task.f.setZero();
+  const double T = params.lookahead_s;
+  const double k = 2.0 / (T * T);  // x + xd T + xdd T^2 / 2 <= x_max  <=>  xdd <= k (...)
+  // Height of the trunk origin above the mean stance-foot contact point.
+  double ground_z = 0.0;
+  int stance = 0;
+  for (int f = 0; f < kNumFeet; ++f) {
+    if (!contacts.stance[f]) continue;
+    ground_z += dyn.foot_pos_m[f].z();
+    ++stance;
+  }
+  if (stance > 0) ground_z /= stance;
+  const double z = dyn.base_pos_m.z() - ground_z;
+  const double zd = v[2];
+  task.D(0, 2) = 1.0;
+  task.f[0] = k * (params.height_max_m - z - zd * T);
+  task.D(1, 2) = -1.0;
+  task.f[1] = -k * (params.height_min_m - z - zd * T);
+
+  // Tilt about world x and y: the trunk's z axis z_b gives theta_x = asin(-z_b.y), theta_y =
+  // asin(z_b.x); their rates are the world angular velocity's x and y (small-tilt kinematics).
+  const Eigen::Vector3d z_b = dyn.base_R.col(2);
+  const Eigen::Vector3d w_world = dyn.base_R * v.segment<3>(3);
+  const double theta[2] = {std::asin(std::clamp(-z_b.y(), -1.0, 1.0)),
+                           std::asin(std::clamp(z_b.x(), -1.0, 1.0))};
+  for (int axis = 0; axis < 2; ++axis) {
+    // World angular acceleration about `axis` = (R^T e_axis) . wdot_base.
+    const Eigen::RowVector3d row = dyn.base_R.row(axis);
+    const double predicted = theta[axis] + w_world[axis] * T;
+    task.D.block<1, 3>(2 + 2 * axis, 3) = row;
+    task.f[2 + 2 * axis] = k * (params.tilt_max_rad - predicted);
+    task.D.block<1, 3>(3 + 2 * axis, 3) = -row;
+    task.f[3 + 2 * axis] = k * (params.tilt_max_rad + predicted);
+  }
+
+  // CoM projection inside the support polygon of four stance feet, edges counter-clockwise
+  // FL -> HL -> HR -> FR, each with its inward normal n: n.(p + pd T + pdd T^2/2 - c) >= margin.
+  if (stance < kNumFeet) return;
+  constexpr int kCcw[kNumFeet] = {0, 2, 3, 1};
+  const double inv_m = 1.0 / dyn.mass_kg;
+  const Eigen::Vector2d p = dyn.com_pos_m.head<2>();
+  const Eigen::Vector2d pd = dyn.com_vel_m_s.head<2>();
+  for (int e = 0; e < kNumFeet; ++e) {
+    const Eigen::Vector2d a = dyn.foot_pos_m[kCcw[e]].head<2>();
+    const Eigen::Vector2d b = dyn.foot_pos_m[kCcw[(e + 1) % kNumFeet]].head<2>();
+    const Eigen::Vector2d d = (b - a).normalized();
+    const Eigen::Vector2d n(-d.y(), d.x());
+    // pdd = (A_G,lin vdot + Adot_G,lin v) / m, so -n.pdd <= k (n.(p + pd T - a) - margin).
+    const int row = 6 + e;
+    task.D.block<1, L::kNumVdot>(row, 0) = -inv_m * n.transpose() * dyn.A_G.topRows<2>();
+    task.f[row] = k * (n.dot(p + pd * T - a) - params.com_margin_m) +
+                  inv_m * n.dot(dyn.Adot_G_v.head<2>());
   }
 }
 
 void updateEndEffectorTask(const model::RobotDynamics& dyn, const model::VectorV& v,
-                           const PoseReference& ref, const PoseGains& gains, qp::Task& task) {
+                           const PoseReference& ref, const PoseGains& gains,
+                           const Eigen::Matrix<double, 6, 1>& extra_acc, qp::Task& task) {
   const Eigen::Matrix<double, 6, 1> twist = dyn.J_ee * v;
   task.A.leftCols<L::kNumVdot>() = dyn.J_ee;
-  task.b = poseAcceleration(ref, gains, dyn.ee_pos_m, dyn.ee_R, twist) - dyn.Jdot_v_ee;
+  task.b = poseAcceleration(ref, gains, dyn.ee_pos_m, dyn.ee_R, twist) + extra_acc - dyn.Jdot_v_ee;
+  task.A.bottomRows<3>() *= kEeAngularScale_m;
+  task.b.tail<3>() *= kEeAngularScale_m;
 }
 
 void updateBasePoseTask(const model::RobotDynamics& dyn, const model::VectorV& v,

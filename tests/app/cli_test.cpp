@@ -167,9 +167,12 @@ TEST(CliTest, DumpHqpWritesReplayableProblemFiles) {
   const quadarm::qp::HqpProblem problem =
       quadarm::qp::readHqpProblemFile((dir / files[1]).string());
   EXPECT_EQ(problem.num_vars, 36);
-  ASSERT_EQ(problem.levels.size(), 5u);
-  EXPECT_EQ(problem.levels[0].A.rows(), 18);
-  EXPECT_EQ(problem.levels[1].D.rows(), 96);
+  // physics, contacts, joint_limits, safe_set, end_effector, base_pose, regularisation
+  ASSERT_EQ(problem.levels.size(), 7u);
+  EXPECT_EQ(problem.levels[0].A.rows(), 6 + 12);   // dynamics, swing-force pins
+  EXPECT_EQ(problem.levels[0].D.rows(), 24 + 36);  // friction, torque limits
+  EXPECT_EQ(problem.levels[1].A.rows(), 12);       // no contact motion
+  EXPECT_EQ(problem.levels[2].D.rows(), 36);       // joint limits
 }
 
 TEST(CliTest, DumpHqpNeedsAnHqpController) {

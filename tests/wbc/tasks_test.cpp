@@ -77,21 +77,26 @@ TEST_F(TasksTest, TorqueLimitRowsAreEquationEightAgainstTheLimits) {
     const Eigen::VectorXd slack = task.f - task.D * y;  // >= 0 where the row is met
     for (int j = 0; j < control::kNumJoints; ++j) {
       const double limit = robot().limits(j).tau_max_Nm;
-      EXPECT_NEAR(slack[j], limit - tau[j], 1e-8 * std::max(1.0, std::abs(tau[j])));
-      EXPECT_NEAR(slack[control::kNumJoints + j], limit + tau[j],
+      // Rows are in fractions of the limit.
+      EXPECT_NEAR(slack[j] * limit, limit - tau[j], 1e-8 * std::max(1.0, std::abs(tau[j])));
+      EXPECT_NEAR(slack[control::kNumJoints + j] * limit, limit + tau[j],
                   1e-8 * std::max(1.0, std::abs(tau[j])));
     }
   }
 }
 
-TEST_F(TasksTest, FrictionRowsAreThePyramidAndSwingFeetCarryNothing) {
+TEST_F(TasksTest, FrictionRowsAreThePyramidInscribedInTheConeAndSwingFeetCarryNothing) {
   qp::Task task = makeTask("friction", 0, kFrictionRows);
+  qp::Task swing = makeTask("swing", kSwingForceRows, 0);
   Contacts contacts;
   contacts.stance = {true, false, true, true};
   contacts.normal[2] = Eigen::Vector3d(0.0, std::sin(0.35), std::cos(0.35));  // a 20 deg slope
+  contacts.force_max_scale[3] = 0.5;  // HR ramping in: half the normal-force bound
   const FrictionParams params{0.5, 5.0, 300.0};
   updateFrictionTask(contacts, params, task);
-  for (int f : {0, 2}) {
+  updateSwingForceTask(contacts, swing);
+  const double mu = params.mu;
+  for (int f : {0, 2, 3}) {
     const Eigen::Vector3d n = contacts.normal[f];
     const auto rows = [&](const Eigen::Vector3d& force) {
       VectorY y = VectorY::Zero();
@@ -100,27 +105,28 @@ TEST_F(TasksTest, FrictionRowsAreThePyramidAndSwingFeetCarryNothing) {
                              task.f.segment<kFrictionRowsPerFoot>(kFrictionRowsPerFoot * f));
     };
     std::normal_distribution<double> normal(0.0, 1.0);
-    for (int k = 0; k < 20; ++k) {
-      // A random tangent direction: the pyramid contains the cone of slope mu (its inscribed
-      // circle) and lies inside the cone of slope mu * sqrt(2).
+    for (int k = 0; k < 50; ++k) {
+      // A random tangent direction: the pyramid contains the circle of slope mu / sqrt(2) (its
+      // inscribed cone) and lies inside the true cone of slope mu, so a force just outside the
+      // true cone is outside the pyramid in every direction.
       const Eigen::Vector3d t =
           n.cross(Eigen::Vector3d(normal(rng), normal(rng), normal(rng))).normalized();
-      EXPECT_LE(rows(100.0 * n + 0.99 * 0.5 * 100.0 * t).maxCoeff(), 0.0);
-      EXPECT_GT(rows(100.0 * n + 1.5 * 0.5 * 100.0 * t).maxCoeff(), 0.0);
+      EXPECT_LE(rows(100.0 * n + 0.999 * mu / std::sqrt(2.0) * 100.0 * t).maxCoeff(), 0.0);
+      EXPECT_GT(rows(100.0 * n + 1.001 * mu * 100.0 * t).maxCoeff(), 0.0);
     }
-    EXPECT_NEAR(rows(2.0 * n)[0], 3.0, 1e-12);     // 3 N short of the minimum normal force
-    EXPECT_NEAR(rows(310.0 * n)[5], 10.0, 1e-12);  // 10 N above the maximum
-    EXPECT_GT(rows(-10.0 * n).maxCoeff(), 0.0);    // pulling on the ground is never allowed
+    // Rows are in fractions of f_max: 3 N short of the minimum, 10 N above the maximum.
+    EXPECT_NEAR(rows(2.0 * n)[0] * params.f_max_N, 3.0, 1e-12);
+    const double f_max = params.f_max_N * contacts.force_max_scale[f];
+    EXPECT_NEAR(rows((f_max + 10.0) * n)[5] * params.f_max_N, 10.0, 1e-12);
+    EXPECT_GT(rows(-10.0 * n).maxCoeff(), 0.0);  // pulling on the ground is never allowed
   }
-  // Swing foot FR: any non-zero force violates a row; zero meets them all with equality.
+  // Swing foot FR: no inequality rows; the equality rows pin its force to zero.
+  EXPECT_EQ(task.D.middleRows<kFrictionRowsPerFoot>(kFrictionRowsPerFoot).cwiseAbs().sum(), 0.0);
   VectorY y = VectorY::Zero();
-  const auto swing_rows = [&] {
-    return Eigen::VectorXd(task.D.middleRows<kFrictionRowsPerFoot>(kFrictionRowsPerFoot) * y -
-                           task.f.segment<kFrictionRowsPerFoot>(kFrictionRowsPerFoot));
-  };
-  EXPECT_EQ(swing_rows().cwiseAbs().maxCoeff(), 0.0);
-  L::force(y, 1) = Eigen::Vector3d(0.0, 0.0, 1e-3);
-  EXPECT_GT(swing_rows().maxCoeff(), 0.0);
+  L::force(y, 1) = Eigen::Vector3d(1.0, -2.0, 3.0);
+  EXPECT_TRUE((swing.A * y - swing.b).segment<3>(3).isApprox(Eigen::Vector3d(1.0, -2.0, 3.0)));
+  L::force(y, 0) = Eigen::Vector3d(4.0, 5.0, 6.0);  // a stance foot's force is not pinned
+  EXPECT_EQ((swing.A * y - swing.b).segment<3>(0).norm(), 0.0);
 }
 
 TEST_F(TasksTest, JointLimitBoundsStopTheTaylorPredictionAtTheLimit) {
@@ -133,8 +139,10 @@ TEST_F(TasksTest, JointLimitBoundsStopTheTaylorPredictionAtTheLimit) {
     updateJointLimitTask(robot(), q, v, params, task);
     for (int j = 0; j < control::kNumJoints; ++j) {
       const model::JointLimits& lim = robot().limits(j);
-      const double upper = task.f[j];
-      const double lower = -task.f[control::kNumJoints + j];
+      const double scale = task.D(j, L::jointVdot(j));  // rows divided by qd_max / dt
+      const double upper = task.f[j] / scale;
+      const double lower = -task.f[control::kNumJoints + j] / scale;
+      EXPECT_NEAR(scale, dt / lim.qd_max_rad_s, 1e-15);
       const double qj = q[7 + j], qdj = v[6 + j];
       // At the upper bound, the prediction reaches the position limit or the speed limit exactly,
       // and exceeds neither.
@@ -149,9 +157,54 @@ TEST_F(TasksTest, JointLimitBoundsStopTheTaylorPredictionAtTheLimit) {
       EXPECT_TRUE(!lim.position_limited || q_pred_low >= lim.q_min_rad - 1e-9);
       EXPECT_GE(qdj + lower * dt, -lim.qd_max_rad_s - 1e-9);
       // The rows act on that joint's acceleration alone.
-      EXPECT_EQ(task.D.row(j).cwiseAbs().sum(), 1.0);
-      EXPECT_EQ(task.D(j, L::jointVdot(j)), 1.0);
-      EXPECT_EQ(task.D(control::kNumJoints + j, L::jointVdot(j)), -1.0);
+      EXPECT_EQ(task.D.row(j).cwiseAbs().sum(), scale);
+      EXPECT_EQ(task.D(control::kNumJoints + j, L::jointVdot(j)), -scale);
+    }
+  }
+}
+
+TEST_F(TasksTest, JointLimitBoxNeverInvertsAndBringsAJointBack) {
+  qp::Task task = makeTask("joint_limits", 0, kJointLimitRows);
+  const JointLimitParams params{0.002, 4.0};
+  const double dt = params.lookahead_k * params.control_dt_s;
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int c = 0; c < 200; ++c) {
+    model::VectorQ q = test::randomConfiguration(robot(), rng);
+    model::VectorV v = model::VectorV::Zero();
+    for (int j = 0; j < control::kNumJoints; ++j) {
+      const model::JointLimits& lim = robot().limits(j);
+      // Beyond the range by up to 0.3 rad, and up to three times the speed limit either way.
+      if (lim.position_limited) {
+        q[7 + j] = unit(rng) > 0 ? lim.q_max_rad + 0.3 * std::abs(unit(rng))
+                                 : lim.q_min_rad - 0.3 * std::abs(unit(rng));
+      }
+      v[6 + j] = 3.0 * lim.qd_max_rad_s * unit(rng);
+    }
+    updateJointLimitTask(robot(), q, v, params, task);
+    for (int j = 0; j < control::kNumJoints; ++j) {
+      const model::JointLimits& lim = robot().limits(j);
+      const double scale = task.D(j, L::jointVdot(j));
+      const double upper = task.f[j] / scale;
+      const double lower = -task.f[control::kNumJoints + j] / scale;
+      ASSERT_LE(lower, upper) << robot().jointName(j);
+      if (!lim.position_limited) continue;
+      const double qj = q[7 + j], qdj = v[6 + j];
+      // Inside the speed box, whatever the state.
+      EXPECT_LE(qdj + upper * dt, lim.qd_max_rad_s + 1e-9) << robot().jointName(j);
+      EXPECT_GE(qdj + lower * dt, -lim.qd_max_rad_s - 1e-9) << robot().jointName(j);
+      // Brought back: at its bound the prediction is back inside the range, or, where it cannot
+      // get there within dt, the bound is the fastest return the speed limit allows.
+      const double q_up = qj + qdj * dt + 0.5 * upper * dt * dt;
+      const double q_low = qj + qdj * dt + 0.5 * lower * dt * dt;
+      if (qj > lim.q_max_rad) {
+        EXPECT_TRUE(q_up <= lim.q_max_rad + 1e-9 ||
+                    std::abs(qdj + upper * dt + lim.qd_max_rad_s) < 1e-9)
+            << robot().jointName(j);
+      } else {
+        EXPECT_TRUE(q_low >= lim.q_min_rad - 1e-9 ||
+                    std::abs(qdj + lower * dt - lim.qd_max_rad_s) < 1e-9)
+            << robot().jointName(j);
+      }
     }
   }
 }
@@ -178,7 +231,7 @@ TEST_F(TasksTest, EndEffectorRowsProduceTheCommandedAcceleration) {
     ref.pos_m = dyn.ee_pos_m + Eigen::Vector3d(0.01, -0.02, 0.005);
     ref.R = Eigen::AngleAxisd(0.05, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix() *
             dyn.ee_R;
-    updateEndEffectorTask(dyn, v, ref, gains, task);
+    updateEndEffectorTask(dyn, v, ref, gains, Eigen::Matrix<double, 6, 1>::Zero(), task);
     // Any vdot meeting the rows gives the commanded EE acceleration: check by stepping forward.
     const model::VectorV vdot =
         task.A.leftCols<L::kNumVdot>().completeOrthogonalDecomposition().solve(task.b);

@@ -6,6 +6,7 @@
 // every column with its unit.
 #include <string>
 
+#include "quadarm/app/limit_metrics.h"
 #include "quadarm/app/output_file.h"
 #include "quadarm/control/controller.h"
 #include "quadarm/control/joint_command.h"
@@ -16,11 +17,13 @@ namespace quadarm::app {
 
 class CsvLog {
  public:
-  // `tracking`: whether the controller reports TrackingDiagnostics (adds those columns).
-  CsvLog(const std::string& path, const model::RobotModel& model, bool tracking);
+  // `tracking`: the controller's diagnostics, or nullptr for a controller without (adds those
+  // columns, with one slack column per HQP level named after it).
+  CsvLog(const std::string& path, const model::RobotModel& model,
+         const control::TrackingDiagnostics* tracking);
   void write(const control::RobotState& state, const control::JointCommand& command,
              const control::JointCommand::JointVector& applied_tau_Nm, double tick_us,
-             const control::TrackingDiagnostics* tracking);
+             const control::TrackingDiagnostics* tracking, const LimitTick& limits);
   void commit() { file_.commit(); }
 
  private:

@@ -25,6 +25,7 @@ using Metrics = nlohmann::ordered_json;
 struct Percentiles {
   double median = 0.0;
   double p99 = 0.0;
+  double p999 = 0.0;
   double max = 0.0;
 };
 Percentiles percentiles(std::vector<double> samples);

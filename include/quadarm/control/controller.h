@@ -14,10 +14,17 @@ namespace quadarm::control {
 
 // Counters a controller reports for the run metrics.
 struct ControllerCounters {
-  long qp_fallback_ticks = 0;  // ticks where the QP did not solve and the fallback acted
-  long nonfinite_state_ticks =
-      0;  // ticks where the state had NaN/inf and the safe command was sent
+  long qp_fallback_ticks = 0;      // ticks where the QP did not solve and the fallback acted
+  long nonfinite_state_ticks = 0;  // ticks where the state had NaN/inf and the safe command was sent
+  // Ticks where the controller's own eq. (11) torque exceeded a motor limit before any clamp.
+  long torque_saturated_ticks = 0;
+  // Ticks where a commanded stance force left the controller's friction pyramid or its normal
+  // force bounds, or a swing foot was commanded a force (relative tolerance 1e-6).
+  long friction_violation_ticks = 0;
 };
+
+// Levels of a whole-body controller's HQP reported per tick, at most this many.
+inline constexpr int kMaxReportedLevels = 12;
 
 // What a tracking controller aimed at and what it measured this tick, world frame, for metrics,
 // logs and plots.
@@ -35,6 +42,20 @@ struct TrackingDiagnostics {
   bool qp_solved = true;  // the whole-body QP solved this tick (false: the fallback acted)
   const char* qp_status = "Solved";  // the solver's status name (static storage)
   int qp_failed_level = -1;          // first level that did not solve (0-based), -1 when all did
+
+  // The HQP's levels this tick: names (static storage while the controller lives) and the slack
+  // norm each level needed (|max(0, D y - f)| in its scaled rows; docs/wbc.md).
+  int num_levels = 0;
+  std::array<const char*, kMaxReportedLevels> level_names{};
+  std::array<double, kMaxReportedLevels> level_slack{};
+  std::array<bool, kNumFeet> stance{true, true, true, true};  // the contact schedule this tick
+
+  // The operator's end-effector command and what the governor made of it (world frame).
+  Eigen::Matrix<double, 6, 1> ee_cmd_twist = Eigen::Matrix<double, 6, 1>::Zero();
+  Eigen::Matrix<double, 6, 1> ee_ref_twist = Eigen::Matrix<double, 6, 1>::Zero();
+  double ee_refused_m = 0.0;    // integral of |v_cmd - v_ref| since the command last changed
+  double ee_refused_rad = 0.0;  // the same for the angular part
+  bool ee_at_boundary = false;  // the reachable set stopped the reference this tick
 };
 
 class Controller {

@@ -2,6 +2,7 @@
 // The physics loop: MuJoCo at the physics rate, a controller at the control rate, zero-order hold
 // of the JointCommand in between, and the joint PD of the command applied at the physics rate as a
 // motor driver would. Torques beyond the motor limits are clipped and counted.
+#include <array>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,10 @@ struct SimConfig {
   // The run counts as a fall when the trunk origin is less than this above the terrain below it
   // (the stand pose has it about 0.42 m up).
   double fall_trunk_height_m = 0.20;
+  // An unmodelled load: mass added to one body of the simulated robot only, as a point mass at
+  // that body's centre of mass (the controller's model is untouched). Empty body: none.
+  std::string payload_body;
+  double payload_mass_kg = 0.0;
 };
 
 // A force on a body's centre of mass, in the world frame, over [start_s, start_s + duration_s).
@@ -35,6 +40,9 @@ struct SimCounters {
   bool fell = false;
   std::string fall_reason;    // which geom touched the terrain, or the trunk height
   double base_z_min_m = 1e9;  // lowest trunk height above the terrain seen
+  // Control periods in which an arm geom touched the trunk or a leg (robot-robot contacts are
+  // simulated between the arm and the rest of the robot, docs/metrics.md).
+  long self_collision_ticks = 0;
 };
 
 class Simulation {
@@ -61,6 +69,11 @@ class Simulation {
   double controlPeriod_s() const { return control_dt_s_; }
   // Height of the terrain below a world (x, y), from a ray cast against terrain geoms (m).
   double terrainHeightBelow(const Eigen::Vector3d& point) const;
+  // True when the foot's geom (FL, FR, HL, HR) touches the terrain now.
+  bool footInContact(int foot) const;
+  // The smallest friction coefficient of any terrain geom (what the controller's mu may not
+  // exceed: terrain geoms have priority, so contacts take their friction).
+  double terrainFrictionMin() const;
 
   const mjModel& mjmodel() const { return *model_; }
   const mjData& mjdata() const { return *data_; }
@@ -68,6 +81,8 @@ class Simulation {
  private:
   void applyPushes();
   void checkFall();
+  bool selfCollisionNow() const;
+  void enableArmSelfCollision();
 
   model::MjModelPtr model_;
   model::MjDataPtr data_;
@@ -76,6 +91,8 @@ class Simulation {
   double control_dt_s_ = 0.002;
   int trunk_body_ = -1;
   std::vector<char> guarded_body_;  // bodies whose touching the terrain is a fall (trunk, arm)
+  std::vector<char> arm_body_;      // bodies of the arm (names arm_*)
+  std::array<int, control::kNumFeet> foot_geoms_{};
   std::vector<Push> pushes_;
   std::vector<int> push_bodies_;
   control::JointCommand::JointVector applied_tau_ = control::JointCommand::JointVector::Zero();

@@ -1,5 +1,7 @@
 #pragma once
-// Which feet are on the ground this tick, and the ground's normal under each (world frame).
+// The contact schedule of one tick: which feet are on the ground, the ground's normal under each
+// (world frame), and how much of the full normal-force bound each may carry (1 in stance; a gait
+// ramps it around lift-off and touchdown so that torques change smoothly).
 #include <array>
 
 #include <Eigen/Core>
@@ -13,6 +15,7 @@ struct Contacts {
   std::array<Eigen::Vector3d, control::kNumFeet> normal{
       Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitZ(),
       Eigen::Vector3d::UnitZ()};
+  std::array<double, control::kNumFeet> force_max_scale{1.0, 1.0, 1.0, 1.0};
 };
 
 }  // namespace quadarm::wbc

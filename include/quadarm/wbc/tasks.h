@@ -20,13 +20,24 @@ inline constexpr int kFrictionRowsPerFoot = 6;
 inline constexpr int kFrictionRows = kFrictionRowsPerFoot * control::kNumFeet;  // 24
 inline constexpr int kTorqueLimitRows = 2 * control::kNumJoints;                // 36
 inline constexpr int kJointLimitRows = 2 * control::kNumJoints;                 // 36
+inline constexpr int kSwingForceRows = 3 * control::kNumFeet;                   // 12
 inline constexpr int kPoseRows = 6;
+inline constexpr int kSafeSetRows = 10;  // height 2, tilt 4, CoM in the support polygon 4
 
+// Rows of different units meet in one level only after scaling, so that no choice of units
+// decides what gives way inside a level (docs/wbc.md, "Scaling"): each inequality row is divided
+// by a physical scale of its own quantity, so its slack is a fraction of that scale.
 struct FrictionParams {
-  double mu = 0.4;         // controller's friction coefficient, at or below the true one
+  // The controller's friction coefficient of the true (circular) cone, at or below the terrain's.
+  // The pyramid the QP sees is inscribed in that cone: its four facets have slope mu / sqrt(2)
+  // per tangent axis, so even its corners stay inside the cone.
+  double mu = 0.4;
   double f_min_N = 5.0;    // minimum normal force of a stance foot
-  double f_max_N = 300.0;  // maximum normal force of a stance foot
+  double f_max_N = 300.0;  // maximum normal force of a stance foot (also the rows' scale)
 };
+
+// Slope of each facet of the pyramid inscribed in the cone of coefficient mu.
+double inscribedPyramidSlope(double mu);
 
 struct JointLimitParams {
   double control_dt_s = 0.002;
@@ -64,18 +75,46 @@ qp::Task makeTask(const char* name, int equality_rows, int inequality_rows);
 void updateDynamicsTask(const model::RobotDynamics& dyn, qp::Task& task);
 // No contact motion (3): [J_c, 0] y = -Jdot_c v for stance feet; zero rows for swing feet. 12 rows.
 void updateContactTask(const model::RobotDynamics& dyn, const Contacts& contacts, qp::Task& task);
-// Friction pyramids with normal-force bounds, 6 rows per foot; a swing foot's force is bounded to
-// 0.
+// Friction pyramids with normal-force bounds, 6 rows per stance foot (rows divided by f_max_N):
+//   f_min <= n.f <= f_max * force_max_scale,  |t_i.f| <= (mu / sqrt 2) n.f.
+// A swing foot's rows are zero (0 <= 0): its force is pinned by updateSwingForceTask instead.
 void updateFrictionTask(const Contacts& contacts, const FrictionParams& params, qp::Task& task);
-// Torque limits through eq. (8): -tau_max <= M_j vdot + h_j - J_cj^T lambda <= tau_max. 36 rows.
+// Swing feet carry no force: lambda_f = 0 as 3 equality rows per swing foot, zero rows for stance
+// feet. Equalities, not +-I inequality pairs, so the QP's active set never has to find them.
+void updateSwingForceTask(const Contacts& contacts, qp::Task& task);
+// Torque limits through eq. (8): -tau_max <= M_j vdot + h_j - J_cj^T lambda <= tau_max, each row
+// divided by its tau_max (slack in fractions of the limit). 36 rows.
 void updateTorqueLimitTask(const model::RobotDynamics& dyn, qp::Task& task);
-// Joint position limits by the Taylor look-ahead (13-15) intersected with the speed limits,
-// as bounds on the joint accelerations. 36 rows.
+// Joint position limits by the Taylor look-ahead (13-15) intersected with the speed limits, as
+// bounds on the joint accelerations; each row divided by qd_max / dt (the acceleration that
+// reaches the speed limit from rest within the look-ahead). The box [lower, upper] never inverts:
+// a joint past its position limit or over its speed gets the bound that brings it back fastest
+// without exceeding the speed limit the other way. 36 rows.
 void updateJointLimitTask(const model::RobotModel& model, const model::VectorQ& q,
                           const model::VectorV& v, const JointLimitParams& params, qp::Task& task);
-// End-effector pose (17, 19): [J_e, 0] y = xdd_cmd - Jdot_e v. 6 rows.
+
+// The base's safe set in manipulation mode, as look-ahead bounds on accelerations (like the joint
+// limits): trunk height within a band, tilt (roll and pitch of the trunk's z axis) within a limit,
+// and the CoM's ground projection inside the stance feet's support polygon shrunk by a margin.
+// Rows: height 2 (scale 1 m/s^2), tilt 4 (1 rad/s^2), CoM 4 (1 m/s^2). Needs four stance feet;
+// with fewer the CoM rows are zero (the loco-manipulation stacks bring their own).
+struct SafeSetParams {
+  double height_min_m = 0.30;      // trunk origin above the mean stance-foot height
+  double height_max_m = 0.50;
+  double tilt_max_rad = 0.35;      // about 20 deg
+  double com_margin_m = 0.04;      // inside the support polygon's edges
+  double lookahead_s = 0.10;       // the Taylor look-ahead of the bounds
+};
+void updateBaseSafeSetTask(const model::RobotDynamics& dyn, const model::VectorV& v,
+                           const Contacts& contacts, const SafeSetParams& params, qp::Task& task);
+// End-effector pose (17, 19): [J_e, 0] y = xdd_cmd - Jdot_e v. 6 rows. The angular rows are
+// multiplied by kEeAngularScale_m, so a rad/s^2 of the hand's rotation weighs like the linear
+// acceleration of a point that far from the hand's centre (the fingertips). `extra_acc` is added
+// to the command (the integral action on the hand; zero when not used).
+inline constexpr double kEeAngularScale_m = 0.16;
 void updateEndEffectorTask(const model::RobotDynamics& dyn, const model::VectorV& v,
-                           const PoseReference& ref, const PoseGains& gains, qp::Task& task);
+                           const PoseReference& ref, const PoseGains& gains,
+                           const Eigen::Matrix<double, 6, 1>& extra_acc, qp::Task& task);
 // Base pose (21) with J_b = [I_6 0]: the rows are v's own base coordinates (linear world, angular
 // base frame), so the angular command is rotated into the base frame. 6 rows.
 void updateBasePoseTask(const model::RobotDynamics& dyn, const model::VectorV& v,

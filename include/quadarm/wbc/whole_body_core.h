@@ -1,0 +1,117 @@
+#pragma once
+// The whole-body core every HQP mode stands on (docs/wbc.md, "The core and its modes"). Each tick
+// it updates the dynamics at the measured state, asks the mode for its contact schedule, builds
+// the levels that keep the robot physical, lets the mode write its own task levels below them,
+// solves the HQP, turns the solution into torques (eq. 11), checks what it sends, and falls back
+// explicitly when the solve fails. Its levels, highest first:
+//   physics:      floating-base dynamics (4) and swing feet carry no force (equalities);
+//                 friction pyramids with normal bounds and torque limits (8) (inequalities).
+//                 Always feasible together: joint accelerations are free, so any feasible forces
+//                 and torques have a motion (docs/wbc.md). Hence eq. (11) stays inside the motor
+//                 limits without a clamp;
+//   contacts:     no contact motion (3) of the stance feet; its residual is planned slip;
+//   joint_limits: position look-ahead (13-15) and speed limits, as acceleration bounds;
+//   ...the mode's levels (manipulation: base safe set, end effector, base pose)...
+//   regularisation: small accelerations and forces, joints gently toward a posture.
+#include <span>
+#include <string>
+#include <vector>
+
+#include "quadarm/control/controller.h"
+#include "quadarm/model/robot_dynamics.h"
+#include "quadarm/qp/hqp.h"
+#include "quadarm/wbc/contacts.h"
+#include "quadarm/wbc/tasks.h"
+#include "quadarm/wbc/var_layout.h"
+
+namespace quadarm::wbc {
+
+struct CoreConfig {
+  double control_dt_s = 0.002;
+  FrictionParams friction;
+  JointLimitParams joint_limits;
+  RegularisationWeights regularisation;
+  int fallback_hold_ticks = 25;  // 50 ms at 500 Hz of holding the last solution, then damp
+  double damp_kp_Nm_rad = 150.0;
+  double damp_kd_Nm_s_rad = 5.0;
+  int qp_max_iterations = 200;  // per level
+};
+
+// What a mode sees of the tick while it writes its levels.
+struct TickContext {
+  const model::RobotDynamics& dyn;
+  const model::VectorQ& q;  // unit quaternion
+  const model::VectorV& v;
+  const control::OperatorCommand& op;
+  const Contacts& contacts;
+  double dt_s;
+  bool in_fallback;  // the last tick's HQP failed: references should hold still
+};
+
+// A mode of the whole-body controller: its contact schedule, its levels and its references.
+class TaskStack {
+ public:
+  virtual ~TaskStack() = default;
+  // The mode's levels in priority order (below the core's joint limits, above its
+  // regularisation), with the shapes they keep for the whole run. Called once.
+  virtual std::vector<qp::Task> makeLevels() const = 0;
+  // At the measured state (dyn already updated there).
+  virtual void reset(const model::RobotDynamics& dyn, const model::VectorQ& q) = 0;
+  // The contact schedule of this tick.
+  virtual void updateContacts(const model::RobotDynamics& dyn, Contacts& contacts) = 0;
+  // Writes the references and the rows of the mode's levels. Allocates nothing.
+  virtual void updateLevels(const TickContext& tick, std::span<qp::Task> levels) = 0;
+  // The mode's references and measurements for the diagnostics.
+  virtual void writeTracking(control::TrackingDiagnostics& tracking) const = 0;
+};
+
+class WholeBodyCore {
+ public:
+  // Levels of the core, in order; the mode's follow, then the regularisation.
+  static constexpr int kLevelPhysics = 0;
+  static constexpr int kLevelContacts = 1;
+  static constexpr int kLevelJointLimits = 2;
+  static constexpr int kFirstModeLevel = 3;
+
+  WholeBodyCore(const model::RobotModel& model, const CoreConfig& config, TaskStack& stack);
+
+  void reset(const control::RobotState& state);
+  void compute(const control::RobotState& state, const control::OperatorCommand& op,
+               control::JointCommand& command);
+
+  const control::ControllerCounters& counters() const { return counters_; }
+  const control::TrackingDiagnostics& tracking() const { return tracking_; }
+  std::span<const qp::Task> levels() const { return levels_; }
+  const qp::HqpSolver& solver() const { return solver_; }
+  qp::HqpSettings& solverSettings() { return solver_.settings(); }
+  const VectorY& lastSolution() const { return y_; }
+  const model::RobotDynamics& dynamics() const { return dyn_; }
+  const Contacts& contacts() const { return contacts_; }
+
+ private:
+  void buildCoreLevels(const model::VectorQ& q, const model::VectorV& v);
+  // Eq. (11) at the current state; counts a saturation before the last-resort clamp.
+  void torquesFrom(const VectorY& y, control::JointCommand& command);
+  void dampToStand(control::JointCommand& command) const;
+  // True when y keeps the friction pyramids, the normal bounds and the swing pins.
+  bool forcesKeepFriction(const VectorY& y) const;
+  void writeDiagnostics(qp::HqpStatus status, bool solved);
+
+  const model::RobotModel& model_;
+  CoreConfig config_;
+  TaskStack& stack_;
+  model::RobotDynamics dyn_;
+  Contacts contacts_;
+  model::VectorQ posture_;  // joint posture of the regularisation: the one at reset()
+  qp::Task dynamics_, swing_, friction_, torque_;  // parts of the physics level
+  std::vector<qp::Task> levels_;                   // shapes fixed at construction
+  int mode_levels_ = 0;
+  qp::HqpSolver solver_;
+  VectorY y_ = VectorY::Zero();  // last good solution
+  bool have_solution_ = false;
+  int failures_in_a_row_ = 0;
+  control::ControllerCounters counters_;
+  control::TrackingDiagnostics tracking_;
+};
+
+}  // namespace quadarm::wbc

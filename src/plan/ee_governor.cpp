@@ -1,0 +1,141 @@
+#include "quadarm/plan/ee_governor.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Geometry>
+
+namespace quadarm::plan {
+namespace {
+
+// Moves v toward target by at most step (a vector step, direction kept).
+void stepToward(const Eigen::Vector3d& target, double step, Eigen::Vector3d& v) {
+  const Eigen::Vector3d delta = target - v;
+  const double norm = delta.norm();
+  v = norm <= step ? target : Eigen::Vector3d(v + delta * (step / norm));
+}
+
+}  // namespace
+
+void EeGovernor::reset(const Eigen::Vector3d& pos_m, const Eigen::Matrix3d& R,
+                       const Eigen::Vector3d& shoulder_m) {
+  start_ = pos_m;
+  R_start_ = R;
+  shoulder_ = shoulder_m;
+  pos_ = pos_m;
+  R_ = R;
+  vel_.setZero();
+  omega_.setZero();
+  last_cmd_.setZero();
+  speed_scale_ = 1.0;
+  refused_m_ = 0.0;
+  refused_rad_ = 0.0;
+  at_boundary_ = false;
+}
+
+double EeGovernor::speedScaleFor(const EeGovernorInput& in) const {
+  if (in.twist_cmd.isZero(0.0)) return 1.0;
+  // Weighted least-norm rates x = W J^T (J W J^T)^-1 t with W = diag(limit^2): the rates that
+  // produce the twist using each degree of freedom in proportion to its limit. The twist is then
+  // scaled so that the largest |x_i| / limit_i is speed_margin.
+  Eigen::Matrix<double, 12, 1> limit;
+  limit.head<3>().setConstant(limits_.torso_speed_m_s);
+  limit.segment<3>(3).setConstant(limits_.torso_rate_rad_s);
+  limit.tail<6>() = in.arm_speed_limit_rad_s;
+  const Eigen::Matrix<double, 12, 1> w = limit.cwiseProduct(limit);
+  const Eigen::Matrix<double, 6, 12> JW = in.J * w.asDiagonal();
+  const Eigen::Matrix<double, 6, 6> G = JW * in.J.transpose();
+  const Eigen::Matrix<double, 12, 1> x = JW.transpose() * G.ldlt().solve(in.twist_cmd);
+  const double usage = x.cwiseQuotient(limit).cwiseAbs().maxCoeff();
+  if (!std::isfinite(usage)) return 0.0;
+  return usage <= limits_.speed_margin ? 1.0 : limits_.speed_margin / usage;
+}
+
+void EeGovernor::capToward(const Eigen::Vector3d& n, double distance, double acc_max,
+                           Eigen::Vector3d& v) {
+  const double cap = std::sqrt(2.0 * acc_max * std::max(0.0, distance));
+  const double along = v.dot(n);
+  if (along > cap) {
+    v -= (along - cap) * n;
+    at_boundary_ = true;
+  }
+}
+
+void EeGovernor::applyPositionBounds(const EeGovernorInput& in, Eigen::Vector3d& v) {
+  const double a = limits_.acc_max_m_s2;
+  // The box around the start, and the floor.
+  for (int i = 0; i < 3; ++i) {
+    const Eigen::Vector3d e = Eigen::Vector3d::Unit(i);
+    double lo = start_[i] - limits_.box_half_extent_m[i];
+    const double hi = start_[i] + limits_.box_half_extent_m[i];
+    if (i == 2) lo = std::max(lo, limits_.min_height_m);
+    capToward(e, hi - pos_[i], a, v);
+    capToward(-e, pos_[i] - lo, a, v);
+  }
+  // The reach sphere around the shoulder.
+  const Eigen::Vector3d from_shoulder = pos_ - shoulder_;
+  const double r = from_shoulder.norm();
+  if (r > 1e-9) capToward(from_shoulder / r, limits_.reach_radius_m - r, a, v);
+  // Keep-out boxes, in the measured base frame: the reference approaches the closest point of
+  // each box no faster than it can stop at hand_radius from it.
+  const Eigen::Vector3d p_base = in.base_R.transpose() * (pos_ - in.base_pos_m);
+  for (const KeepOutBox& box : limits_.keep_out) {
+    const Eigen::Vector3d closest = p_base.cwiseMax(box.min_m).cwiseMin(box.max_m);
+    const Eigen::Vector3d away = p_base - closest;
+    const double gap = away.norm();
+    if (gap < 1e-9) {
+      // Inside the box (only a push or a start pose there can do this): no motion deeper in
+      // along the axis of the nearest face.
+      Eigen::Vector3d to_min = p_base - box.min_m, to_max = box.max_m - p_base;
+      int axis = 0;
+      double best = 1e9, sign = 1.0;
+      for (int i = 0; i < 3; ++i) {
+        if (to_min[i] < best) best = to_min[i], axis = i, sign = -1.0;
+        if (to_max[i] < best) best = to_max[i], axis = i, sign = 1.0;
+      }
+      capToward(-sign * in.base_R.col(axis), 0.0, a, v);
+      continue;
+    }
+    capToward(-(in.base_R * away) / gap, gap - limits_.hand_radius_m, a, v);
+  }
+  // Not further ahead of the measured hand than max_tracking_error_m.
+  const Eigen::Vector3d ahead = pos_ - in.ee_pos_m;
+  const double e = ahead.norm();
+  if (e > 1e-9) capToward(ahead / e, limits_.max_tracking_error_m - e, a, v);
+}
+
+void EeGovernor::applyOrientationBound(Eigen::Vector3d& w) {
+  const Eigen::AngleAxisd from_start(R_ * R_start_.transpose());
+  if (from_start.angle() < 1e-9) return;
+  capToward(from_start.axis(), limits_.max_rotation_rad - from_start.angle(),
+            limits_.alpha_max_rad_s2, w);
+}
+
+void EeGovernor::update(const EeGovernorInput& in, double dt_s) {
+  at_boundary_ = false;
+  if (!in.twist_cmd.isApprox(last_cmd_, 0.0)) {
+    last_cmd_ = in.twist_cmd;
+    refused_m_ = 0.0;
+    refused_rad_ = 0.0;
+  }
+  if (in.frozen) {
+    vel_.setZero();
+    omega_.setZero();
+    speed_scale_ = 0.0;
+  } else {
+    speed_scale_ = speedScaleFor(in);
+    const Eigen::Matrix<double, 6, 1> target = speed_scale_ * in.twist_cmd;
+    stepToward(target.head<3>(), limits_.acc_max_m_s2 * dt_s, vel_);
+    stepToward(target.tail<3>(), limits_.alpha_max_rad_s2 * dt_s, omega_);
+    applyPositionBounds(in, vel_);
+    applyOrientationBound(omega_);
+    pos_ += vel_ * dt_s;
+    const double angle = omega_.norm() * dt_s;
+    if (angle > 0.0) R_ = (Eigen::AngleAxisd(angle, omega_.normalized()) * R_).eval();
+  }
+  refused_m_ += (in.twist_cmd.head<3>() - vel_).norm() * dt_s;
+  refused_rad_ += (in.twist_cmd.tail<3>() - omega_).norm() * dt_s;
+}
+
+}  // namespace quadarm::plan

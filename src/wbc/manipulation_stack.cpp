@@ -1,0 +1,121 @@
+#include "quadarm/wbc/manipulation_stack.h"
+
+#include <algorithm>
+
+namespace quadarm::wbc {
+
+using control::kFirstArmJoint;
+using control::kNumArmJoints;
+using L = VarLayout;
+
+namespace {
+
+constexpr int kLevelSafeSet = 0;
+constexpr int kLevelEndEffector = 1;
+constexpr int kLevelBase = 2;
+
+// Scales v down so that its norm is at most max.
+void clampNorm(double max, Eigen::Ref<Eigen::Vector3d> v) {
+  const double n = v.norm();
+  if (n > max) v *= max / n;
+}
+
+}  // namespace
+
+ManipulationStack::ManipulationStack(const model::RobotModel& model,
+                                     const ManipulationConfig& config)
+    : model_(model), config_(config), governor_(config.ee_limits) {
+  shoulder_body_ = mj_name2id(&model.mj(), mjOBJ_BODY, "arm_link2");
+  if (shoulder_body_ < 0) throw model::ModelError(model.path() + ": body 'arm_link2' not found");
+  for (int i = 0; i < kNumArmJoints; ++i) {
+    governor_in_.arm_speed_limit_rad_s[i] = model.limits(kFirstArmJoint + i).qd_max_rad_s;
+  }
+}
+
+std::vector<qp::Task> ManipulationStack::makeLevels() const {
+  return {makeTask("safe_set", 0, kSafeSetRows), makeTask("end_effector", kPoseRows, 0),
+          makeTask("base_pose", kPoseRows, 0)};
+}
+
+void ManipulationStack::reset(const model::RobotDynamics& dyn, const model::VectorQ&) {
+  const Eigen::Vector3d shoulder(dyn.mjdata().xpos + 3 * shoulder_body_);
+  governor_.reset(dyn.ee_pos_m, dyn.ee_R, shoulder);
+  base_ref_ = PoseReference{};
+  base_ref_.pos_m = dyn.base_pos_m;
+  base_ref_.R = dyn.base_R;
+  ee_integral_.setZero();
+  ee_integral_acc_.setZero();
+  ee_ref_ = PoseReference{};
+  ee_ref_.pos_m = dyn.ee_pos_m;
+  ee_ref_.R = dyn.ee_R;
+  ee_pos_m_ = dyn.ee_pos_m;
+  ee_R_ = dyn.ee_R;
+  base_pos_m_ = dyn.base_pos_m;
+  base_R_ = dyn.base_R;
+}
+
+void ManipulationStack::updateContacts(const model::RobotDynamics&, Contacts& contacts) {
+  contacts = Contacts{};  // four feet on flat ground
+}
+
+void ManipulationStack::updateIntegral(const model::RobotDynamics& dyn, bool hold, double dt_s) {
+  if (!hold) {
+    Eigen::Matrix<double, 6, 1> e;
+    e.head<3>() = ee_ref_.pos_m - dyn.ee_pos_m;
+    e.tail<3>() = orientationError(ee_ref_.R, dyn.ee_R);
+    const double leak = dt_s / config_.ee_integral_leak_s;
+    ee_integral_ = (1.0 - leak) * ee_integral_ + e * dt_s;
+    // Anti-windup: the integral never holds more than its term may command.
+    clampNorm(config_.ee_integral_max_m_s2 / config_.ee_ki_lin, ee_integral_.head<3>());
+    clampNorm(config_.ee_integral_max_rad_s2 / config_.ee_ki_ang, ee_integral_.tail<3>());
+  }
+  ee_integral_acc_.head<3>() = config_.ee_ki_lin * ee_integral_.head<3>();
+  ee_integral_acc_.tail<3>() = config_.ee_ki_ang * ee_integral_.tail<3>();
+}
+
+void ManipulationStack::updateLevels(const TickContext& tick, std::span<qp::Task> levels) {
+  const model::RobotDynamics& dyn = tick.dyn;
+  governor_in_.twist_cmd = tick.op.ee_twist;
+  governor_in_.J.leftCols<L::kBaseDofs>() = dyn.J_ee.leftCols<L::kBaseDofs>();
+  governor_in_.J.rightCols<kNumArmJoints>() =
+      dyn.J_ee.middleCols<kNumArmJoints>(L::jointVdot(kFirstArmJoint));
+  governor_in_.base_pos_m = dyn.base_pos_m;
+  governor_in_.base_R = dyn.base_R;
+  governor_in_.ee_pos_m = dyn.ee_pos_m;
+  governor_in_.frozen = tick.in_fallback;
+  governor_.update(governor_in_, tick.dt_s);
+
+  ee_ref_.pos_m = governor_.pos_m();
+  ee_ref_.R = governor_.R();
+  ee_ref_.vel_m_s = governor_.vel_m_s();
+  ee_ref_.omega_rad_s = governor_.omega_rad_s();
+  updateIntegral(dyn, tick.in_fallback, tick.dt_s);
+
+  updateBaseSafeSetTask(dyn, tick.v, tick.contacts, config_.safe_set, levels[kLevelSafeSet]);
+  updateEndEffectorTask(dyn, tick.v, ee_ref_, config_.ee_gains, ee_integral_acc_,
+                        levels[kLevelEndEffector]);
+  updateBasePoseTask(dyn, tick.v, base_ref_, config_.base_gains, levels[kLevelBase]);
+  ee_pos_m_ = dyn.ee_pos_m;
+  ee_R_ = dyn.ee_R;
+  base_pos_m_ = dyn.base_pos_m;
+  base_R_ = dyn.base_R;
+}
+
+void ManipulationStack::writeTracking(control::TrackingDiagnostics& t) const {
+  t.ee_ref_pos_m = ee_ref_.pos_m;
+  t.ee_ref_R = ee_ref_.R;
+  t.ee_pos_m = ee_pos_m_;
+  t.ee_R = ee_R_;
+  t.base_ref_pos_m = base_ref_.pos_m;
+  t.base_ref_R = base_ref_.R;
+  t.base_pos_m = base_pos_m_;
+  t.base_R = base_R_;
+  t.ee_cmd_twist = governor_in_.twist_cmd;
+  t.ee_ref_twist.head<3>() = governor_.vel_m_s();
+  t.ee_ref_twist.tail<3>() = governor_.omega_rad_s();
+  t.ee_refused_m = governor_.refusedSinceCommand_m();
+  t.ee_refused_rad = governor_.refusedSinceCommand_rad();
+  t.ee_at_boundary = governor_.atBoundary();
+}
+
+}  // namespace quadarm::wbc

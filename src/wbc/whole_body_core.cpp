@@ -1,0 +1,164 @@
+#include "quadarm/wbc/whole_body_core.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "quadarm/wbc/safe_command.h"
+
+namespace quadarm::wbc {
+
+using control::kNumFeet;
+using control::kNumJoints;
+using L = VarLayout;
+
+namespace {
+
+// A commanded force counts as outside its pyramid when a scaled row (fractions of f_max) is
+// violated by more than this, relative to the row's bound.
+constexpr double kFrictionTolerance = 1e-6;
+// Relative tolerance on the torque limit before a torque counts as saturated.
+constexpr double kTorqueTolerance = 1e-6;
+
+}  // namespace
+
+WholeBodyCore::WholeBodyCore(const model::RobotModel& model, const CoreConfig& config,
+                             TaskStack& stack)
+    : model_(model), config_(config), stack_(stack), dyn_(model) {
+  config_.joint_limits.control_dt_s = config.control_dt_s;
+  dynamics_ = makeTask("dynamics", kDynamicsRows, 0);
+  swing_ = makeTask("swing_force", kSwingForceRows, 0);
+  friction_ = makeTask("friction", 0, kFrictionRows);
+  torque_ = makeTask("torque_limits", 0, kTorqueLimitRows);
+  levels_ = {qp::stackTasks("physics", {dynamics_, swing_, friction_, torque_}),
+             makeTask("contacts", kContactRows, 0), makeTask("joint_limits", 0, kJointLimitRows)};
+  std::vector<qp::Task> mode = stack_.makeLevels();
+  mode_levels_ = static_cast<int>(mode.size());
+  for (qp::Task& t : mode) levels_.push_back(std::move(t));
+  levels_.push_back(makeTask("regularisation", L::kSize, 0));
+  std::vector<qp::LevelShape> shapes;
+  for (const qp::Task& t : levels_) shapes.push_back(qp::shapeOf(t));
+  solver_.setup(L::kSize, shapes);
+  solver_.settings().qp.max_iterations = config.qp_max_iterations;
+  tracking_.num_levels = std::min<int>(levels_.size(), control::kMaxReportedLevels);
+  for (int p = 0; p < tracking_.num_levels; ++p) tracking_.level_names[p] = levels_[p].name.c_str();
+}
+
+void WholeBodyCore::reset(const control::RobotState& state) {
+  counters_ = control::ControllerCounters{};
+  const model::VectorQ q = model::withUnitQuaternion(state.q);
+  dyn_.update(q, state.v);
+  stack_.reset(dyn_, q);
+  posture_ = q;
+  have_solution_ = false;
+  failures_in_a_row_ = 0;
+  y_.setZero();
+}
+
+void WholeBodyCore::buildCoreLevels(const model::VectorQ& q, const model::VectorV& v) {
+  updateDynamicsTask(dyn_, dynamics_);
+  updateSwingForceTask(contacts_, swing_);
+  updateFrictionTask(contacts_, config_.friction, friction_);
+  updateTorqueLimitTask(dyn_, torque_);
+  copyRowsInto({&dynamics_, &swing_, &friction_, &torque_}, levels_[kLevelPhysics]);
+  updateContactTask(dyn_, contacts_, levels_[kLevelContacts]);
+  updateJointLimitTask(model_, q, v, config_.joint_limits, levels_[kLevelJointLimits]);
+}
+
+bool WholeBodyCore::forcesKeepFriction(const VectorY& y) const {
+  for (int r = 0; r < kFrictionRows; ++r) {
+    const double excess = friction_.D.row(r).dot(y) - friction_.f[r];
+    if (excess > kFrictionTolerance * std::max(1.0, std::abs(friction_.f[r]))) return false;
+  }
+  for (int f = 0; f < kNumFeet; ++f) {
+    if (!contacts_.stance[f] && L::force(y, f).norm() > kFrictionTolerance) return false;
+  }
+  return true;
+}
+
+void WholeBodyCore::torquesFrom(const VectorY& y, control::JointCommand& command) {
+  // Eq. (11): tau = M_j vdot + h_j - J_cj^T lambda. The physics level keeps it inside the limits;
+  // the clamp is a last resort (a held fallback solution at a new state), counted when it acts.
+  control::JointCommand::JointVector tau =
+      dyn_.M.bottomRows<kNumJoints>() * L::vdot(y) + dyn_.h.tail<kNumJoints>();
+  for (int f = 0; f < kNumFeet; ++f) {
+    tau -= dyn_.J_foot[f].rightCols<kNumJoints>().transpose() * L::force(y, f);
+  }
+  bool saturated = false;
+  for (int j = 0; j < kNumJoints; ++j) {
+    const double limit = model_.limits(j).tau_max_Nm;
+    if (!(std::abs(tau[j]) <= limit * (1.0 + kTorqueTolerance))) saturated = true;
+    command.tau_ff_Nm[j] = std::isfinite(tau[j]) ? std::clamp(tau[j], -limit, limit) : 0.0;
+  }
+  if (saturated) ++counters_.torque_saturated_ticks;
+  command.kp_Nm_rad.setZero();
+  command.kd_Nm_s_rad.setZero();
+  command.q_ref_rad.setZero();
+  command.qd_ref_rad_s.setZero();
+}
+
+void WholeBodyCore::dampToStand(control::JointCommand& command) const {
+  command.tau_ff_Nm.setZero();
+  command.q_ref_rad = model_.standPose().tail<kNumJoints>();
+  command.qd_ref_rad_s.setZero();
+  command.kp_Nm_rad.setConstant(config_.damp_kp_Nm_rad);
+  command.kd_Nm_s_rad.setConstant(config_.damp_kd_Nm_s_rad);
+}
+
+void WholeBodyCore::compute(const control::RobotState& state, const control::OperatorCommand& op,
+                            control::JointCommand& command) {
+  if (guardNonFiniteState(state, counters_, command)) return;
+  const model::VectorQ q = model::withUnitQuaternion(state.q);
+  dyn_.update(q, state.v);
+  stack_.updateContacts(dyn_, contacts_);
+  buildCoreLevels(q, state.v);
+  const TickContext tick{dyn_,      q, state.v, op, contacts_, config_.control_dt_s,
+                         failures_in_a_row_ > 0};
+  stack_.updateLevels(tick,
+                      std::span<qp::Task>(levels_).subspan(kFirstModeLevel, mode_levels_));
+  updateRegularisationTask(config_.regularisation, q, state.v, posture_, levels_.back());
+
+  const qp::HqpStatus status = solver_.solve(levels_);
+  // A solution is used only if it is finite and keeps the friction model: the physics level is
+  // always feasible, so a violation here is a solver failure, handled like one.
+  const bool finite = solver_.solution().allFinite();
+  const bool friction_ok = finite && forcesKeepFriction(solver_.solution());
+  const bool solved = status == qp::HqpStatus::Solved && friction_ok;
+  bool friction_violated = status == qp::HqpStatus::Solved && finite && !friction_ok;
+  if (solved) {
+    y_ = solver_.solution();
+    have_solution_ = true;
+    failures_in_a_row_ = 0;
+    torquesFrom(y_, command);
+  } else {
+    ++counters_.qp_fallback_ticks;
+    ++failures_in_a_row_;
+    if (have_solution_ && failures_in_a_row_ <= config_.fallback_hold_ticks) {
+      friction_violated = friction_violated || !forcesKeepFriction(y_);  // contacts changed
+      torquesFrom(y_, command);
+    } else {
+      dampToStand(command);
+    }
+  }
+  if (friction_violated) ++counters_.friction_violation_ticks;
+  writeDiagnostics(status, solved);
+}
+
+void WholeBodyCore::writeDiagnostics(qp::HqpStatus status, bool solved) {
+  stack_.writeTracking(tracking_);
+  for (int f = 0; f < kNumFeet; ++f) {
+    tracking_.foot_pos_m[f] = dyn_.foot_pos_m[f];
+    tracking_.foot_force_N[f] = L::force(y_, f);
+    tracking_.stance[f] = contacts_.stance[f];
+  }
+  tracking_.qp_solved = solved;
+  tracking_.qp_status = qp::toString(status);
+  tracking_.qp_failed_level = -1;
+  const auto& diagnostics = solver_.diagnostics();
+  for (int p = 0; p < tracking_.num_levels; ++p) {
+    tracking_.level_slack[p] = std::hypot(diagnostics[p].eq_residual_norm, diagnostics[p].slack_norm);
+    if (!solved && tracking_.qp_failed_level < 0 && diagnostics[p].status != qp::QpStatus::Solved)
+      tracking_.qp_failed_level = p;
+  }
+}
+
+}  // namespace quadarm::wbc
