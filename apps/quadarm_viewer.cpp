@@ -19,6 +19,7 @@
 
 #include "quadarm/app/controller_factory.h"
 #include "quadarm/app/input_error.h"
+#include "quadarm/app/random_teleop.h"
 #include "quadarm/app/scenario.h"
 #include "quadarm/app/scenario_setup.h"
 #include "quadarm/app/teleop_input.h"
@@ -143,15 +144,16 @@ class Session {
         robot_(scenario.robot_path),
         sim_(scenario.scene_path, scenario.sim),
         controller_(quadarm::app::makeController(scenario.controller, robot_)),
-        q0_(quadarm::app::initialPose(scenario, robot_)) {
-    quadarm::app::addPushes(scenario, sim_);
+        q0_(quadarm::app::initialPose(scenario, robot_)),
+        events_(quadarm::app::expandTimeline(scenario.timeline, 0)) {
+    quadarm::app::addPushes(scenario, events_, sim_);
     reset();
   }
 
   void reset() {
     sim_.reset(q0_, quadarm::model::VectorV::Zero());
     controller_->reset(sim_.state());
-    timeline_.emplace(scenario_.timeline, scenario_.initial_mode);
+    timeline_.emplace(events_, scenario_.initial_mode);
     command_ = timeline_->at(0.0);
     fell_ = false;
   }
@@ -180,6 +182,7 @@ class Session {
   quadarm::sim::Simulation sim_;
   std::unique_ptr<quadarm::control::Controller> controller_;
   quadarm::model::VectorQ q0_;
+  std::vector<quadarm::app::TimelineEvent> events_;  // the timeline, random_teleop expanded
   std::optional<quadarm::app::TimelinePlayer> timeline_;
   quadarm::control::OperatorCommand command_;
   quadarm::control::JointCommand joint_command_;

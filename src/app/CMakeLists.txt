@@ -6,6 +6,7 @@ add_library(quadarm_app
   limit_metrics.cpp
   metrics.cpp
   output_file.cpp
+  random_teleop.cpp
   run.cpp
   scenario.cpp
   scenario_setup.cpp

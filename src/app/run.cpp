@@ -13,6 +13,7 @@
 #include "quadarm/app/input_error.h"
 #include "quadarm/app/limit_metrics.h"
 #include "quadarm/app/output_file.h"
+#include "quadarm/app/random_teleop.h"
 #include "quadarm/app/scenario_setup.h"
 #include "quadarm/app/timeline.h"
 #include "quadarm/app/tracking_metrics.h"
@@ -79,7 +80,14 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
   const double duration_s = options.duration_s.value_or(scenario.duration_s);
   const model::RobotModel robot(scenario.robot_path);
   sim::Simulation sim(scenario.scene_path, scenario.sim);
-  addPushes(scenario, sim);
+  if (scenario.controller.type == "wbc" &&
+      scenario.controller.wbc.friction.mu > sim.terrainFrictionMin()) {
+    throw InputError(scenario.path + ": field 'controller.wbc.friction_mu': expected at most the " +
+                     "terrain's friction coefficient " + std::to_string(sim.terrainFrictionMin()) +
+                     ", found " + std::to_string(scenario.controller.wbc.friction.mu));
+  }
+  const std::vector<TimelineEvent> events = expandTimeline(scenario.timeline, options.seed);
+  addPushes(scenario, events, sim);
   std::unique_ptr<control::Controller> controller = makeController(scenario.controller, robot);
   // Opened before the run so a bad path fails before any work; committed only at the end.
   std::unique_ptr<OutputFile> metrics_file;
@@ -92,7 +100,7 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
 
   const model::VectorQ q0 = initialPose(scenario, robot);
   sim.reset(q0, model::VectorV::Zero());
-  TimelinePlayer timeline(scenario.timeline, scenario.initial_mode);
+  TimelinePlayer timeline(events, scenario.initial_mode);
   controller->reset(sim.state());
   for (RunObserver* o : options.observers) o->onStart(sim, *controller);
 
@@ -105,7 +113,7 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
   double tilt_max_rad = 0.0;
 
   std::vector<double> push_starts_s;
-  for (const TimelineEvent& e : scenario.timeline) {
+  for (const TimelineEvent& e : events) {
     if (e.kind == TimelineEvent::Kind::Push) push_starts_s.push_back(e.push.start_s);
   }
   LimitMetrics limit_metrics(robot, push_starts_s);

@@ -101,7 +101,8 @@ void readController(const YamlReader& in, const YAML::Node& node, ControllerConf
 
 TimelineEvent readEvent(const YamlReader& in, const YAML::Node& node, const std::string& field,
                         double duration_s) {
-  in.requireMap(node, field, {"at_s", "for_s", "ee_twist", "base_velocity", "mode", "push"});
+  in.requireMap(node, field,
+                {"at_s", "for_s", "ee_twist", "base_velocity", "mode", "push", "random_teleop"});
   TimelineEvent e;
   if (!node["at_s"]) in.fail(node, field + ".at_s", "a start time in s", "nothing");
   e.at_s = in.number(node["at_s"], field + ".at_s", 0.0, duration_s);
@@ -153,8 +154,51 @@ TimelineEvent readEvent(const YamlReader& in, const YAML::Node& node, const std:
     e.push.start_s = e.at_s;
     e.push.duration_s = e.for_s;
   }
+  if (const YAML::Node r = node["random_teleop"]) {
+    ++kinds;
+    e.kind = TimelineEvent::Kind::RandomTeleop;
+    const std::string f = field + ".random_teleop";
+    in.requireMap(r, f,
+                  {"seed", "max_linear_m_s", "max_angular_rad_s", "hold_s", "push_force_N",
+                   "push_trunk_force_N", "push_s", "push_every_s"});
+    if (!node["for_s"]) in.fail(node, field + ".for_s", "the interval's length in s", "nothing");
+    RandomTeleop& out = e.random;
+    if (r["seed"]) out.seed = static_cast<unsigned>(in.number(r["seed"], f + ".seed", 0, 1e9));
+    if (r["max_linear_m_s"]) {
+      out.max_linear_m_s = in.number(r["max_linear_m_s"], f + ".max_linear_m_s", 0.0,
+                                     kMaxLinearSpeed_m_s);
+    }
+    if (r["max_angular_rad_s"]) {
+      out.max_angular_rad_s = in.number(r["max_angular_rad_s"], f + ".max_angular_rad_s", 0.0,
+                                        kMaxAngularSpeed_rad_s);
+    }
+    if (r["hold_s"]) {
+      const Eigen::Vector2d hold = in.vector<2>(r["hold_s"], f + ".hold_s", 0.01, kMaxDuration_s);
+      if (hold[0] > hold[1]) in.fail(r["hold_s"], f + ".hold_s", "[min, max] with min <= max",
+                                     YamlReader::describe(r["hold_s"]));
+      out.hold_min_s = hold[0];
+      out.hold_max_s = hold[1];
+    }
+    if (r["push_force_N"]) {
+      out.push_force_N = in.number(r["push_force_N"], f + ".push_force_N", 0.0, kMaxPushForce_N);
+    }
+    if (r["push_trunk_force_N"]) {
+      out.push_trunk_force_N =
+          in.number(r["push_trunk_force_N"], f + ".push_trunk_force_N", 0.0, kMaxPushForce_N);
+    }
+    if (r["push_s"]) out.push_s = in.number(r["push_s"], f + ".push_s", 0.001, 10.0);
+    if (r["push_every_s"]) {
+      const Eigen::Vector2d every =
+          in.vector<2>(r["push_every_s"], f + ".push_every_s", 0.05, kMaxDuration_s);
+      if (every[0] > every[1]) in.fail(r["push_every_s"], f + ".push_every_s",
+                                       "[min, max] with min <= max",
+                                       YamlReader::describe(r["push_every_s"]));
+      out.push_every_min_s = every[0];
+      out.push_every_max_s = every[1];
+    }
+  }
   if (kinds != 1) {
-    in.fail(node, field, "exactly one of ee_twist, base_velocity, mode, push",
+    in.fail(node, field, "exactly one of ee_twist, base_velocity, mode, push, random_teleop",
             std::to_string(kinds) + " of them");
   }
   return e;
@@ -197,7 +241,7 @@ Scenario loadScenario(const std::string& path) {
   in.requireMap(
       root, "",
       {"format_version", "name", "description", "scene", "robot", "duration_s", "physics_rate_hz",
-       "control_rate_hz", "initial", "controller", "timeline", "expect"});
+       "control_rate_hz", "initial", "controller", "timeline", "expect", "payload"});
   Scenario s;
   s.path = path;
   if (!root["format_version"]) in.fail(root, "format_version", "1", "nothing");
@@ -230,6 +274,14 @@ Scenario loadScenario(const std::string& path) {
             std::to_string(s.sim.control_rate_hz));
   }
 
+  if (const YAML::Node p = root["payload"]) {
+    in.requireMap(p, "payload", {"body", "mass_kg"});
+    if (!p["body"] || !p["mass_kg"]) {
+      in.fail(p, "payload", "both 'body' and 'mass_kg'", YamlReader::describe(p));
+    }
+    s.sim.payload_body = in.string(p["body"], "payload.body");
+    s.sim.payload_mass_kg = in.number(p["mass_kg"], "payload.mass_kg", 0.0, 20.0);
+  }
   if (const YAML::Node init = root["initial"]) {
     in.requireMap(init, "initial", {"mode", "base_offset_m", "yaw_rad"});
     if (init["mode"]) s.initial_mode = readMode(in, init["mode"], "initial.mode");

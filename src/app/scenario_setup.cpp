@@ -17,9 +17,10 @@ Eigen::Matrix<double, control::kNq, 1> initialPose(const Scenario& scenario,
   return q;
 }
 
-void addPushes(const Scenario& scenario, sim::Simulation& sim) {
-  for (std::size_t i = 0; i < scenario.timeline.size(); ++i) {
-    const TimelineEvent& e = scenario.timeline[i];
+void addPushes(const Scenario& scenario, const std::vector<TimelineEvent>& events,
+               sim::Simulation& sim) {
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    const TimelineEvent& e = events[i];
     if (e.kind != TimelineEvent::Kind::Push) continue;
     try {
       sim.addPush(e.push);

@@ -25,6 +25,7 @@ const control::OperatorCommand& TimelinePlayer::at(double t_s) {
         command_.mode = e.mode;
         break;
       case TimelineEvent::Kind::Push:
+      case TimelineEvent::Kind::RandomTeleop:  // expanded into twists and pushes before a run
         break;
     }
   }

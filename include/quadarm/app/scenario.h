@@ -18,8 +18,21 @@ namespace quadarm::app {
 inline constexpr int kScenarioFormatVersion = 1;
 inline constexpr double kHoldForever_s = std::numeric_limits<double>::infinity();
 
+// Seeded random operator input over [at_s, at_s + for_s): end-effector twists held for random
+// intervals, with random pushes (random_teleop.h). Expanded into ordinary events before a run.
+struct RandomTeleop {
+  unsigned seed = 0;
+  double max_linear_m_s = 0.1;
+  double max_angular_rad_s = 0.3;
+  double hold_min_s = 0.3, hold_max_s = 2.0;  // how long each twist holds
+  double push_force_N = 0.0;                  // pushes on the hand, any direction (0: none)
+  double push_trunk_force_N = 0.0;            // pushes on the trunk, horizontal (0: none)
+  double push_s = 0.1;                        // duration of each push
+  double push_every_min_s = 2.0, push_every_max_s = 6.0;  // time between pushes
+};
+
 struct TimelineEvent {
-  enum class Kind { EeTwist, BaseVelocity, Mode, Push };
+  enum class Kind { EeTwist, BaseVelocity, Mode, Push, RandomTeleop };
   Kind kind = Kind::EeTwist;
   double at_s = 0.0;
   double for_s = kHoldForever_s;  // how long a twist or velocity lasts; then it returns to zero
@@ -27,6 +40,7 @@ struct TimelineEvent {
   Eigen::Vector3d base_velocity = Eigen::Vector3d::Zero();                     // m/s, m/s, rad/s
   control::Mode mode = control::Mode::Stand;
   sim::Push push;
+  RandomTeleop random;
 };
 
 struct Expectation {

@@ -13,6 +13,8 @@ Eigen::Matrix<double, control::kNq, 1> initialPose(const Scenario& scenario,
 
 // Registers the timeline's pushes with the simulation. Throws InputError naming the event for a
 // body the scene does not have.
-void addPushes(const Scenario& scenario, sim::Simulation& sim);
+// events: the run's timeline (random_teleop expanded).
+void addPushes(const Scenario& scenario, const std::vector<TimelineEvent>& events,
+               sim::Simulation& sim);
 
 }  // namespace quadarm::app

@@ -1,0 +1,87 @@
+#include "quadarm/app/random_teleop.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace quadarm::app {
+namespace {
+
+constexpr double kLetGoProbability = 0.2;  // share of twists that are zero
+constexpr unsigned kSeedMix = 1000003u;    // a prime: run seeds spread the event seeds apart
+
+Eigen::Vector3d randomDirection(std::mt19937& rng) {
+  std::normal_distribution<double> normal(0.0, 1.0);
+  Eigen::Vector3d d(normal(rng), normal(rng), normal(rng));
+  return d.norm() > 1e-9 ? Eigen::Vector3d(d.normalized()) : Eigen::Vector3d::UnitX();
+}
+
+}  // namespace
+
+std::vector<TimelineEvent> expandRandomTeleop(const TimelineEvent& event, unsigned run_seed) {
+  const RandomTeleop& r = event.random;
+  std::mt19937 rng(r.seed + kSeedMix * run_seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const auto between = [&](double lo, double hi) { return lo + (hi - lo) * unit(rng); };
+  const double end_s = event.at_s + event.for_s;
+  std::vector<TimelineEvent> out;
+
+  for (double t = event.at_s; t < end_s;) {
+    TimelineEvent twist;
+    twist.kind = TimelineEvent::Kind::EeTwist;
+    twist.at_s = t;
+    twist.for_s = std::min(between(r.hold_min_s, r.hold_max_s), end_s - t);
+    if (unit(rng) >= kLetGoProbability) {
+      // Linear only, angular only, or both, each of random size up to its maximum.
+      const double kind = unit(rng);
+      if (kind < 0.75) twist.ee_twist.head<3>() = r.max_linear_m_s * unit(rng) * randomDirection(rng);
+      if (kind >= 0.5) twist.ee_twist.tail<3>() = r.max_angular_rad_s * unit(rng) * randomDirection(rng);
+    }
+    out.push_back(twist);
+    t += twist.for_s;
+  }
+
+  const bool hand = r.push_force_N > 0.0, trunk = r.push_trunk_force_N > 0.0;
+  if (hand || trunk) {
+    for (double t = event.at_s + between(r.push_every_min_s, r.push_every_max_s);
+         t + r.push_s < end_s; t += between(r.push_every_min_s, r.push_every_max_s)) {
+      TimelineEvent push;
+      push.kind = TimelineEvent::Kind::Push;
+      push.at_s = t;
+      push.for_s = r.push_s;
+      const bool on_hand = hand && (!trunk || unit(rng) < 0.5);
+      if (on_hand) {
+        push.push.body = "arm_hand";
+        push.push.force_N = r.push_force_N * randomDirection(rng);
+      } else {
+        const double heading = between(-M_PI, M_PI);
+        push.push.body = "trunk";
+        push.push.force_N = r.push_trunk_force_N *
+                            Eigen::Vector3d(std::cos(heading), std::sin(heading), 0.0);
+      }
+      push.push.start_s = push.at_s;
+      push.push.duration_s = push.for_s;
+      out.push_back(push);
+    }
+  }
+  return out;
+}
+
+std::vector<TimelineEvent> expandTimeline(const std::vector<TimelineEvent>& timeline,
+                                          unsigned run_seed) {
+  std::vector<TimelineEvent> out;
+  for (const TimelineEvent& e : timeline) {
+    if (e.kind != TimelineEvent::Kind::RandomTeleop) {
+      out.push_back(e);
+      continue;
+    }
+    const std::vector<TimelineEvent> expanded = expandRandomTeleop(e, run_seed);
+    out.insert(out.end(), expanded.begin(), expanded.end());
+  }
+  std::stable_sort(out.begin(), out.end(), [](const TimelineEvent& a, const TimelineEvent& b) {
+    return a.at_s < b.at_s;
+  });
+  return out;
+}
+
+}  // namespace quadarm::app
