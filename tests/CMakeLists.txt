@@ -26,3 +26,7 @@ add_executable(wbc_bench ${PROJECT_SOURCE_DIR}/bench/wbc_bench.cpp)
 target_link_libraries(wbc_bench PRIVATE quadarm_wbc quadarm_sim benchmark::benchmark)
 target_compile_definitions(wbc_bench PRIVATE QUADARM_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 set_target_properties(wbc_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+
+# plan/: the trot's gait, LIP MPC and swing trajectories (pure maths: no model, no MuJoCo).
+quadarm_test(plan_tests SOURCES plan/swing_trajectory_test.cpp
+                         LIBS quadarm_plan_loco)

@@ -1,0 +1,70 @@
+#pragma once
+// The reference of one swing foot from lift-off to its foothold, world frame.
+//
+// Horizontally (x, y): p = p_lo + (p_fh - p_lo) s(phi), with the quintic blend
+// s(phi) = phi^3 (10 - 15 phi + 6 phi^2), phi = t / T in [0, 1]: zero velocity and acceleration at
+// lift-off and touchdown. Vertically: the same blend on each half, rising from the lift-off height
+// to the apex max(z_lo, z_fh) + swing height over the first half and descending to
+// z_fh - touchdown_depth over the second, so the vertical velocity and acceleration are zero at
+// lift-off, at the apex (mid-swing) and at touchdown (C2). Velocity and acceleration carry the
+// chain-rule factors 1/T and 1/T^2 (2/T and 4/T^2 on a half).
+#include <Eigen/Core>
+
+namespace quadarm::plan {
+
+struct SwingParams {
+  double swing_height_m =
+      0.08;  // apex above the higher of lift-off and foothold (m); flat: 0.08-0.10
+  // The descent aims this far below the foothold (m), so that a foot that lands late keeps
+  // pressing towards the ground instead of hovering; 0 lands exactly on it.
+  double touchdown_depth_m = 0.0;
+};
+
+// Position (m), velocity (m/s), acceleration (m/s^2) of the foot, world frame.
+struct SwingSample {
+  Eigen::Vector3d pos_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d vel_m_s = Eigen::Vector3d::Zero();
+  Eigen::Vector3d acc_m_s2 = Eigen::Vector3d::Zero();
+};
+
+// The quintic blend and its first two derivatives with respect to phi (clamped to [0, 1]).
+struct Blend {
+  double s = 0.0, ds = 0.0, dds = 0.0;
+};
+Blend quinticBlend(double phi);
+
+class SwingTrajectory {
+ public:
+  // Throws std::invalid_argument (field, expected, actual) for a non-finite or negative
+  // swing_height_m or touchdown_depth_m.
+  explicit SwingTrajectory(const SwingParams& params = {});
+
+  // A new swing at lift-off. duration_s: the swing time (the gait's swing duration); must be
+  // finite and > 0 and the points finite, else the call is refused (returns false, the
+  // trajectory keeps its previous swing). Allocates nothing.
+  bool start(const Eigen::Vector3d& liftoff_m, const Eigen::Vector3d& foothold_m,
+             double duration_s);
+
+  // The reference at swing phase phi (0 lift-off, 1 touchdown), clamped to [0, 1]: before the
+  // start it holds the lift-off point, after the end the touchdown target, both at rest.
+  SwingSample sample(double phi) const;
+  // The same at time t_s since lift-off.
+  SwingSample sampleAt(double t_s) const { return sample(t_s / duration_s_); }
+
+  const Eigen::Vector3d& liftoff_m() const { return liftoff_; }
+  const Eigen::Vector3d& foothold_m() const { return foothold_; }
+  double duration_s() const { return duration_s_; }
+  double apexHeight_m() const { return apex_z_; }      // world z at mid-swing
+  double touchdownHeight_m() const { return end_z_; }  // world z aimed at touchdown
+  const SwingParams& params() const { return params_; }
+
+ private:
+  SwingParams params_;
+  Eigen::Vector3d liftoff_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d foothold_ = Eigen::Vector3d::Zero();
+  double duration_s_ = 1.0;
+  double apex_z_ = 0.0;
+  double end_z_ = 0.0;
+};
+
+}  // namespace quadarm::plan

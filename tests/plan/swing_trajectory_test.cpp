@@ -1,0 +1,161 @@
+// SwingTrajectory against central finite differences of its own position (velocity) and velocity
+// (acceleration) in time, its endpoint conditions, the apex, and input checks.
+#include "quadarm/plan/swing_trajectory.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "alloc_counter.h"
+
+namespace quadarm::plan {
+namespace {
+
+constexpr double kSwingDuration_s = 0.3;
+constexpr double kFdStep_s = 1e-6;
+// The vertical jerk jumps at the apex (the acceleration is C0 there, not C1), so the central
+// difference of the velocity is off by about jerk jump x step / 4 at that point (1e-3 m/s^2 at a
+// 1e-6 s step): a smaller step.
+constexpr double kAccFdStep_s = 1e-8;
+const Eigen::Vector3d kLiftoff_m{0.10, 0.20, 0.0265};
+const Eigen::Vector3d kFoothold_m{0.25, 0.12, 0.0765};  // 5 cm higher: a step up
+
+SwingTrajectory makeSwing(double depth_m = 0.0) {
+  SwingParams p;
+  p.swing_height_m = 0.09;
+  p.touchdown_depth_m = depth_m;
+  SwingTrajectory swing(p);
+  EXPECT_TRUE(swing.start(kLiftoff_m, kFoothold_m, kSwingDuration_s));
+  return swing;
+}
+
+TEST(SwingTrajectory, VelocityIsTheTimeDerivativeOfPosition) {
+  const SwingTrajectory swing = makeSwing(0.01);
+  for (int i = 1; i < 300; ++i) {
+    const double t = kSwingDuration_s * i / 300.0;
+    const Eigen::Vector3d fd =
+        (swing.sampleAt(t + kFdStep_s).pos_m - swing.sampleAt(t - kFdStep_s).pos_m) /
+        (2.0 * kFdStep_s);
+    EXPECT_LT((fd - swing.sampleAt(t).vel_m_s).norm(), 1e-6) << "t = " << t;
+  }
+}
+
+TEST(SwingTrajectory, AccelerationIsTheTimeDerivativeOfVelocity) {
+  const SwingTrajectory swing = makeSwing(0.01);
+  for (int i = 1; i < 300; ++i) {
+    const double t = kSwingDuration_s * i / 300.0;
+    const Eigen::Vector3d fd =
+        (swing.sampleAt(t + kAccFdStep_s).vel_m_s - swing.sampleAt(t - kAccFdStep_s).vel_m_s) /
+        (2.0 * kAccFdStep_s);
+    EXPECT_LT((fd - swing.sampleAt(t).acc_m_s2).norm(), 1e-4) << "t = " << t;
+  }
+}
+
+TEST(SwingTrajectory, StartsAtLiftoffAndEndsAtTheFootholdAtRest) {
+  const double depth_m = 0.01;
+  const SwingTrajectory swing = makeSwing(depth_m);
+  const SwingSample start = swing.sample(0.0);
+  const SwingSample end = swing.sample(1.0);
+  EXPECT_LT((start.pos_m - kLiftoff_m).norm(), 1e-15);
+  EXPECT_LT((end.pos_m - (kFoothold_m - Eigen::Vector3d{0.0, 0.0, depth_m})).norm(), 1e-15);
+  EXPECT_LT(start.vel_m_s.norm(), 1e-15);
+  EXPECT_LT(end.vel_m_s.norm(), 1e-15);
+  EXPECT_LT(start.acc_m_s2.norm(), 1e-15);
+  EXPECT_LT(end.acc_m_s2.norm(), 1e-12);
+  // Outside [0, 1] it holds the ends at rest.
+  EXPECT_LT((swing.sample(-0.5).pos_m - kLiftoff_m).norm(), 1e-15);
+  EXPECT_LT((swing.sample(1.5).pos_m - end.pos_m).norm(), 1e-15);
+  EXPECT_LT(swing.sample(1.5).vel_m_s.norm(), 1e-15);
+}
+
+TEST(SwingTrajectory, ReachesTheApexAtMidSwingWithZeroVerticalVelocity) {
+  const SwingTrajectory swing = makeSwing();
+  const double apex_m = kFoothold_m.z() + 0.09;  // the higher end plus the swing height
+  const SwingSample mid = swing.sample(0.5);
+  EXPECT_NEAR(mid.pos_m.z(), apex_m, 1e-15);
+  EXPECT_NEAR(swing.apexHeight_m(), apex_m, 1e-15);
+  EXPECT_NEAR(mid.vel_m_s.z(), 0.0, 1e-15);
+  // Horizontally half way at mid-swing (s(1/2) = 1/2).
+  EXPECT_LT((mid.pos_m.head<2>() - 0.5 * (kLiftoff_m + kFoothold_m).head<2>()).norm(), 1e-15);
+  // And it is the highest point of the whole swing.
+  double highest = -std::numeric_limits<double>::infinity();
+  for (int i = 0; i <= 1000; ++i) highest = std::max(highest, swing.sample(i / 1000.0).pos_m.z());
+  EXPECT_NEAR(highest, apex_m, 1e-15);
+}
+
+TEST(SwingTrajectory, IsContinuousInVelocityAndAccelerationAcrossTheApex) {
+  const SwingTrajectory swing = makeSwing();
+  const double eps = 1e-9;
+  const SwingSample before = swing.sample(0.5 - eps);
+  const SwingSample after = swing.sample(0.5 + eps);
+  EXPECT_LT((before.pos_m - after.pos_m).norm(), 1e-8);
+  EXPECT_LT((before.vel_m_s - after.vel_m_s).norm(), 1e-6);
+  EXPECT_LT(std::abs(before.acc_m_s2.z() - after.acc_m_s2.z()), 1e-5);
+}
+
+TEST(SwingTrajectory, ChainRuleScalesWithTheDuration) {
+  // The same path in half the time: twice the velocity, four times the acceleration.
+  SwingTrajectory slow = makeSwing();
+  SwingTrajectory fast = makeSwing();
+  ASSERT_TRUE(fast.start(kLiftoff_m, kFoothold_m, 0.5 * kSwingDuration_s));
+  for (double phi : {0.1, 0.3, 0.7, 0.9}) {
+    EXPECT_LT((fast.sample(phi).vel_m_s - 2.0 * slow.sample(phi).vel_m_s).norm(), 1e-12);
+    EXPECT_LT((fast.sample(phi).acc_m_s2 - 4.0 * slow.sample(phi).acc_m_s2).norm(), 1e-10);
+  }
+}
+
+TEST(SwingTrajectory, QuinticBlendMatchesItsDefinition) {
+  for (int i = 0; i <= 20; ++i) {
+    const double u = i / 20.0;
+    const Blend b = quinticBlend(u);
+    EXPECT_NEAR(b.s, 10 * std::pow(u, 3) - 15 * std::pow(u, 4) + 6 * std::pow(u, 5), 1e-14);
+    const double h = 1e-6;
+    if (i > 0 && i < 20) {
+      EXPECT_NEAR(b.ds, (quinticBlend(u + h).s - quinticBlend(u - h).s) / (2 * h), 1e-8);
+      EXPECT_NEAR(b.dds, (quinticBlend(u + h).ds - quinticBlend(u - h).ds) / (2 * h), 1e-7);
+    }
+  }
+}
+
+TEST(SwingTrajectory, RejectsInvalidParametersWithTheFieldName) {
+  SwingParams p;
+  p.swing_height_m = -0.01;
+  try {
+    SwingTrajectory swing(p);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("SwingParams.swing_height_m"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("got -0.01"), std::string::npos) << msg;
+  }
+  p = SwingParams{};
+  p.touchdown_depth_m = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(SwingTrajectory{p}, std::invalid_argument);
+}
+
+TEST(SwingTrajectory, RefusesABadStartAndKeepsTheLastSwing) {
+  SwingTrajectory swing = makeSwing();
+  EXPECT_FALSE(swing.start(kLiftoff_m, kFoothold_m, 0.0));
+  EXPECT_FALSE(swing.start(kLiftoff_m, kFoothold_m, std::numeric_limits<double>::infinity()));
+  EXPECT_FALSE(swing.start(Eigen::Vector3d::Constant(std::nan("")), kFoothold_m, 0.3));
+  EXPECT_EQ(swing.duration_s(), kSwingDuration_s);
+  EXPECT_LT((swing.foothold_m() - kFoothold_m).norm(), 1e-15);
+}
+
+TEST(SwingTrajectory, StartAndSampleAllocateNothing) {
+  SwingTrajectory swing = makeSwing();
+  test::AllocationScope scope;
+  double sum = 0.0;
+  for (int i = 0; i < 100; ++i) {
+    swing.start(kLiftoff_m, kFoothold_m + Eigen::Vector3d::Constant(1e-3 * i), kSwingDuration_s);
+    sum += swing.sample(i / 100.0).pos_m.z();
+  }
+  EXPECT_EQ(scope.allocations(), 0u);
+  EXPECT_GT(sum, 0.0);
+}
+
+}  // namespace
+}  // namespace quadarm::plan
