@@ -28,5 +28,5 @@ target_compile_definitions(wbc_bench PRIVATE QUADARM_MODELS_DIR="${PROJECT_SOURC
 set_target_properties(wbc_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 
 # plan/: the trot's gait, LIP MPC and swing trajectories (pure maths: no model, no MuJoCo).
-quadarm_test(plan_tests SOURCES plan/gait_test.cpp plan/swing_trajectory_test.cpp
+quadarm_test(plan_tests SOURCES plan/gait_test.cpp plan/lip_mpc_test.cpp plan/swing_trajectory_test.cpp
                          LIBS quadarm_plan_loco)

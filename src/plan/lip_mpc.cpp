@@ -1,0 +1,240 @@
+#include "quadarm/plan/lip_mpc.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "param_check.h"
+
+namespace quadarm::plan {
+namespace {
+
+constexpr int kN = kMpcHorizonSteps;
+constexpr int kAxes = 2;
+constexpr std::array<const char*, kNumFeet> kFootNames{"FL", "FR", "HL", "HR"};
+
+Eigen::Matrix2d yawRotation(double yaw_rad) {
+  const double c = std::cos(yaw_rad), s = std::sin(yaw_rad);
+  Eigen::Matrix2d R;
+  R << c, -s, s, c;
+  return R;
+}
+
+}  // namespace
+
+LipMpc::LipMpc(const LipMpcParams& params) : params_(params) {
+  detail::requirePositive("LipMpcParams.com_height_m", params.com_height_m);
+  detail::requirePositive("LipMpcParams.gravity_m_s2", params.gravity_m_s2);
+  detail::requirePositive("LipMpcParams.step_duration_s", params.step_duration_s);
+  detail::requirePositive("LipMpcParams.velocity_weight", params.velocity_weight);
+  detail::requireNonNegative("LipMpcParams.step_weight", params.step_weight);
+  detail::requirePositive("LipMpcParams.max_step_m.x", params.max_step_m.x());
+  detail::requirePositive("LipMpcParams.max_step_m.y", params.max_step_m.y());
+  for (int i = 0; i < kNumFeet; ++i) {
+    const std::string field = std::string("LipMpcParams.nominal_foot_offset_m[") + kFootNames[i];
+    detail::requireFinite(field + "].x", params.nominal_foot_offset_m[i].x());
+    detail::requireFinite(field + "].y", params.nominal_foot_offset_m[i].y());
+  }
+  detail::requirePositive("LipMpcParams.foot_reach_radius_m", params.foot_reach_radius_m);
+
+  omega_ = std::sqrt(params.gravity_m_s2 / params.com_height_m);
+  const double half = 0.5 * omega_ * params.step_duration_s;
+  kappa_ = half / std::tanh(half);
+  A_step_ = transitionA(params.step_duration_s);
+  B_step_ = transitionB(params.step_duration_s);
+
+  // Velocity at the end of step k (0-based: after decision k) from decision j <= k:
+  // G(k, j) = e2' A^(k-j) B. D: the step differences z_k - z_{k-1} (z_{-1} = p_0 enters g, d).
+  G_ = Eigen::MatrixXd::Zero(kN, kN);
+  for (int k = 0; k < kN; ++k) {
+    Eigen::Vector2d column = B_step_;
+    for (int j = k; j >= 0; --j) {
+      G_(k, j) = column(1);
+      column = A_step_ * column;
+    }
+  }
+  D_ = Eigen::MatrixXd::Identity(kN, kN);
+  for (int k = 1; k < kN; ++k) D_(k, k - 1) = -1.0;
+  H_ = 2.0 *
+       (params.velocity_weight * G_.transpose() * G_ + params.step_weight * D_.transpose() * D_);
+  C_.resize(2 * kN, kN);
+  C_ << D_, -D_;
+  g_ = Eigen::VectorXd::Zero(kN);
+  d_ = Eigen::VectorXd::Zero(2 * kN);
+  A_eq_.resize(0, kN);
+  b_eq_.resize(0);
+  solver_.setup(kN, 0, 2 * kN);
+  reset(0.0, Eigen::Vector3d::Zero(), 0.0);
+}
+
+Eigen::Matrix2d LipMpc::transitionA(double t_s) const {
+  const double c = std::cosh(omega_ * t_s), s = std::sinh(omega_ * t_s);
+  Eigen::Matrix2d A;
+  A << c, s / omega_, omega_ * s, c;
+  return A;
+}
+
+Eigen::Vector2d LipMpc::transitionB(double t_s) const {
+  const double c = std::cosh(omega_ * t_s), s = std::sinh(omega_ * t_s);
+  return Eigen::Vector2d{1.0 - c, -omega_ * s};
+}
+
+void LipMpc::reset(double t_s, const Eigen::Vector3d& com_pos_m, double yaw_rad) {
+  t_plan_ = t_s;
+  yaw_plan_ = yaw_rad;
+  yaw_rate_ = 0.0;
+  const Eigen::Vector2d com_heading = yawRotation(yaw_rad).transpose() * com_pos_m.head<2>();
+  for (int a = 0; a < kAxes; ++a) {
+    state_heading_[a] = Eigen::Vector2d{com_heading[a], 0.0};
+    zmp_heading_[a].fill(com_heading[a]);
+  }
+  const Eigen::Matrix2d R = yawRotation(yaw_rad);
+  for (int i = 0; i < kNumFeet; ++i) {
+    nominal_[i].head<2>() = com_pos_m.head<2>() + R * params_.nominal_foot_offset_m[i];
+    nominal_[i].z() = 0.0;
+    foothold_[i] = nominal_[i];
+  }
+  clamped_.fill(false);
+  step_bound_active_ = false;
+}
+
+void LipMpc::holdPlan() {
+  for (int a = 0; a < kAxes; ++a) {
+    for (int k = 1; k <= kN; ++k) zmp_heading_[a][k] = zmp_heading_[a][0];
+  }
+  step_bound_active_ = false;
+}
+
+qp::QpStatus LipMpc::replan(const LipMpcInput& in) {
+  int stance_count = 0;
+  Eigen::Vector3d stance_sum = Eigen::Vector3d::Zero();
+  bool finite = std::isfinite(in.t_s) && in.com_pos_m.allFinite() && in.com_vel_m_s.allFinite() &&
+                std::isfinite(in.remaining_step_s) && in.command.allFinite();
+  for (int i = 0; i < kNumFeet; ++i) {
+    finite = finite && in.foot_pos_m[i].allFinite();
+    if (in.stance[i]) {
+      ++stance_count;
+      stance_sum += in.foot_pos_m[i];
+    }
+  }
+  if (!finite || stance_count == 0 || in.remaining_step_s < 0.0) return qp::QpStatus::InvalidInput;
+
+  // The heading frame: the yaw reference carried on from the last plan.
+  yaw_plan_ = yaw_rad(in.t_s);
+  yaw_rate_ = in.command.z();
+  t_plan_ = in.t_s;
+  const Eigen::Matrix2d R0 = yawRotation(yaw_plan_);
+  const Eigen::Vector3d stance_mid = stance_sum / stance_count;
+  const Eigen::Vector2d p0 = R0.transpose() * stance_mid.head<2>();
+  const Eigen::Vector2d com = R0.transpose() * in.com_pos_m.head<2>();
+  const Eigen::Vector2d com_vel = R0.transpose() * in.com_vel_m_s.head<2>();
+  const Eigen::Matrix2d A_rem = transitionA(in.remaining_step_s);
+  const Eigen::Vector2d B_rem = transitionB(in.remaining_step_s);
+  const double T = params_.step_duration_s;
+
+  qp::QpStatus status = qp::QpStatus::Solved;
+  step_bound_active_ = false;
+  for (int a = 0; a < kAxes; ++a) {
+    state_heading_[a] = Eigen::Vector2d{com[a], com_vel[a]};
+    zmp_heading_[a][0] = p0[a];
+  }
+  for (int a = 0; a < kAxes && status == qp::QpStatus::Solved; ++a) {
+    // Free response: the state at the end of the current step, then A^(k+1) of it.
+    Eigen::Vector2d free = A_rem * state_heading_[a] + B_rem * p0[a];
+    g_.setZero();
+    for (int k = 0; k < kN; ++k) {
+      free = A_step_ * free;
+      // The command in the heading frame at the end of step k+1 (it turns with the yaw rate).
+      const double yaw_k = yaw_rate_ * (in.remaining_step_s + (k + 1) * T);
+      const Eigen::Vector2d v_k = yawRotation(yaw_k) * in.command.head<2>();
+      const double residual = free(1) - kappa_ * v_k[a];
+      // g = 2 Q G' (h - kappa v) - 2 R D' e p0, accumulated row by row of G.
+      for (int j = 0; j <= k; ++j) g_(j) += 2.0 * params_.velocity_weight * G_(k, j) * residual;
+    }
+    g_(0) -= 2.0 * params_.step_weight * p0[a];
+    const double d_max = params_.max_step_m[a];
+    d_.head(kN).setConstant(d_max);
+    d_.tail(kN).setConstant(d_max);
+    d_(0) += p0[a];
+    d_(kN) -= p0[a];
+    status = solver_.solve(H_, g_, A_eq_, b_eq_, C_, d_);
+    if (status != qp::QpStatus::Solved) break;
+    for (int k = 0; k < kN; ++k) zmp_heading_[a][k + 1] = solver_.x()(k);
+    step_bound_active_ = step_bound_active_ || !solver_.activeSet().empty();
+  }
+  if (status != qp::QpStatus::Solved) holdPlan();
+
+  // Footholds of the pair that stands in step 1, symmetric about its ZMP, rotated by the yaw at
+  // the middle of that step; each kept in its reach disk around the nominal foot position under
+  // its hip at that time (the predicted CoM plus the rotated nominal offset).
+  const double t_mid = in.remaining_step_s + 0.5 * T;
+  const Eigen::Matrix2d R1 = yawRotation(yaw_plan_ + yaw_rate_ * t_mid);
+  Eigen::Vector2d zmp1_heading, com_mid_heading;
+  const Eigen::Matrix2d A_half = transitionA(0.5 * T);
+  const Eigen::Vector2d B_half = transitionB(0.5 * T);
+  for (int a = 0; a < kAxes; ++a) {
+    const Eigen::Vector2d end_of_current = A_rem * state_heading_[a] + B_rem * p0[a];
+    const Eigen::Vector2d mid = A_half * end_of_current + B_half * zmp_heading_[a][1];
+    com_mid_heading[a] = mid(0);
+    zmp1_heading[a] = zmp_heading_[a][1];
+  }
+  const Eigen::Vector2d zmp1 = R0 * zmp1_heading;
+  const Eigen::Vector2d com_mid = R0 * com_mid_heading;
+  Eigen::Vector2d pair_mean = Eigen::Vector2d::Zero();
+  int pair_count = 0;
+  for (int i = 0; i < kNumFeet; ++i) {
+    if (in.lands_next[i]) {
+      pair_mean += params_.nominal_foot_offset_m[i];
+      ++pair_count;
+    }
+  }
+  if (pair_count > 0) pair_mean /= pair_count;
+  for (int i = 0; i < kNumFeet; ++i) {
+    clamped_[i] = false;
+    if (!in.lands_next[i]) {
+      foothold_[i] = in.foot_pos_m[i];
+      nominal_[i] = in.foot_pos_m[i];
+      continue;
+    }
+    const Eigen::Vector2d& offset = params_.nominal_foot_offset_m[i];
+    const Eigen::Vector2d nominal = com_mid + R1 * offset;
+    Eigen::Vector2d target = zmp1 + R1 * (offset - pair_mean);
+    const Eigen::Vector2d from_nominal = target - nominal;
+    const double distance = from_nominal.norm();
+    if (distance > params_.foot_reach_radius_m) {
+      target = nominal + from_nominal * (params_.foot_reach_radius_m / distance);
+      clamped_[i] = true;
+    }
+    // The ground under the stance feet: flat steps keep the current level.
+    foothold_[i] = Eigen::Vector3d{target.x(), target.y(), stance_mid.z()};
+    nominal_[i] = Eigen::Vector3d{nominal.x(), nominal.y(), stance_mid.z()};
+  }
+  return status;
+}
+
+ComReference LipMpc::comReference(double t_s) const {
+  const double tau = std::max(0.0, t_s - t_plan_);
+  const Eigen::Matrix2d A = transitionA(tau);
+  const Eigen::Vector2d B = transitionB(tau);
+  Eigen::Vector2d pos, vel, acc;
+  for (int a = 0; a < kAxes; ++a) {
+    const double p0 = zmp_heading_[a][0];
+    const Eigen::Vector2d s = A * state_heading_[a] + B * p0;
+    pos[a] = s(0);
+    vel[a] = s(1);
+    acc[a] = omega_ * omega_ * (s(0) - p0);
+  }
+  const Eigen::Matrix2d R0 = yawRotation(yaw_plan_);
+  ComReference out;
+  out.pos_m.head<2>() = R0 * pos;
+  out.pos_m.z() = params_.com_height_m;
+  out.vel_m_s.head<2>() = R0 * vel;
+  out.acc_m_s2.head<2>() = R0 * acc;
+  return out;
+}
+
+Eigen::Vector2d LipMpc::zmp_m(int k) const {
+  return yawRotation(yaw_plan_) * Eigen::Vector2d{zmp_heading_[0][k], zmp_heading_[1][k]};
+}
+
+}  // namespace quadarm::plan
