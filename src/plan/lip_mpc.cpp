@@ -22,6 +22,21 @@ Eigen::Matrix2d yawRotation(double yaw_rad) {
 
 }  // namespace
 
+bool fillContactsFromGait(const Gait& gait, LipMpcInput& input) {
+  const double remaining_s = gait.timeToNextTouchdown_s();
+  if (!std::isfinite(remaining_s)) return false;
+  // Events fall on ticks; half a tick of margin keeps round-off in the sums of durations from
+  // deciding (a lift-off at the very tick of the next touchdown belongs to the next step).
+  const double margin_s = 0.5 * gait.schedule().params().control_period_s;
+  for (int i = 0; i < kNumFeet; ++i) {
+    const FootGait& f = gait.foot(i);
+    input.lands_next[i] = !f.stance || f.time_to_liftoff_s < remaining_s - margin_s;
+    input.stance[i] = !input.lands_next[i];
+  }
+  input.remaining_step_s = remaining_s;
+  return true;
+}
+
 LipMpc::LipMpc(const LipMpcParams& params) : params_(params) {
   detail::requirePositive("LipMpcParams.com_height_m", params.com_height_m);
   detail::requirePositive("LipMpcParams.gravity_m_s2", params.gravity_m_s2);

@@ -14,6 +14,7 @@
 #include <Eigen/Dense>
 
 #include "alloc_counter.h"
+#include "quadarm/plan/swing_trajectory.h"
 
 namespace quadarm::plan {
 namespace {
@@ -451,6 +452,128 @@ TEST(LipMpc, RejectsInvalidParametersWithTheFieldName) {
   p = LipMpcParams{};
   p.nominal_foot_offset_m[kHL].x() = std::numeric_limits<double>::infinity();
   EXPECT_NE(message(p).find("nominal_foot_offset_m[HL].x"), std::string::npos) << message(p);
+}
+
+TEST(LipMpc, ContactsFromTheGaitNameTheCarryingAndTheLandingPairs) {
+  GaitParams gp;
+  Gait gait(gp);
+  LipMpcInput in;
+  EXPECT_FALSE(fillContactsFromGait(gait, in));  // standing: no step to plan
+  gait.update(true);
+  // The trot starts: FL/HR will lift off after the ramp and land at the end of this first step.
+  ASSERT_TRUE(fillContactsFromGait(gait, in));
+  EXPECT_EQ(in.lands_next, (std::array<bool, kNumFeet>{true, false, false, true}));
+  EXPECT_EQ(in.stance, (std::array<bool, kNumFeet>{false, true, true, false}));
+  const GaitSchedule& s = gait.schedule();
+  EXPECT_NEAR(in.remaining_step_s,
+              gp.contact_ramp_ticks * gp.control_period_s + s.swingDuration_s(), 1e-12);
+  // At the next touchdown (FL/HR land, FR/HL lift off): the roles swap, a full step remains.
+  while (!gait.foot(kFL).touchdown) gait.update(true);
+  ASSERT_TRUE(fillContactsFromGait(gait, in));
+  EXPECT_EQ(in.lands_next, (std::array<bool, kNumFeet>{false, true, true, false}));
+  EXPECT_EQ(in.stance, (std::array<bool, kNumFeet>{true, false, false, true}));
+  EXPECT_NEAR(in.remaining_step_s, s.swingDuration_s(), 1e-12);
+}
+
+// The three planners together at the control rate, on the LIP simulated tick by tick (RK4):
+// the gait's contacts, a replan at the trot's start and at each touchdown, swing feet that follow
+// their trajectories and land on the planned footholds, the ZMP at the midpoint of the carrying
+// feet. Standing on four feet, the WBC can put the ZMP anywhere in the support polygon: the test
+// puts it at the capture point x + xd / omega, which brings the CoM to rest. The caller's stop
+// policy (documented in planning.md): keep requesting steps while the command is non-zero or the
+// CoM still moves, so that the last steps brake.
+TEST(LipMpc, TrotsFromStandingAtTheCommandAndStopsBackToStanding) {
+  GaitParams gp;
+  LipMpcParams mp;
+  mp.step_duration_s = 0.5 * gp.period_s;
+  Gait gait(gp);
+  LipMpc mpc(mp);
+  std::array<SwingTrajectory, kNumFeet> swing{SwingTrajectory{}, SwingTrajectory{},
+                                              SwingTrajectory{}, SwingTrajectory{}};
+  const double dt = gp.control_period_s, w = omegaOf(mp);
+  const Eigen::Vector3d cmd{0.3, 0.1, 0.0};
+  constexpr double kStillSpeed_m_s = 0.05;
+
+  Eigen::Vector2d x = Eigen::Vector2d::Zero(), v = Eigen::Vector2d::Zero();
+  std::array<Eigen::Vector3d, kNumFeet> feet;
+  for (int i = 0; i < kNumFeet; ++i) feet[i] << mp.nominal_foot_offset_m[i], 0.0;
+  mpc.reset(0.0, Eigen::Vector3d::Zero(), 0.0);
+  double t = 0.0, worst_landing_m = 0.0, worst_reference_m = 0.0;
+  Eigen::Vector2d x_at_4s = x;
+  int replans = 0, starts = 0;
+  const int walk_ticks = static_cast<int>(6.0 / dt), total_ticks = static_cast<int>(9.0 / dt);
+  GaitMode previous_mode = gait.mode();
+  for (int tick = 0; tick < total_ticks; ++tick) {
+    const bool commanded = tick < walk_ticks;
+    const Eigen::Vector3d command = commanded ? cmd : Eigen::Vector3d::Zero();
+    gait.update(commanded || v.norm() > kStillSpeed_m_s);
+    bool touchdown = false;
+    for (int i = 0; i < kNumFeet; ++i) {
+      if (!gait.foot(i).touchdown) continue;
+      touchdown = true;
+      feet[i] = swing[i].sample(1.0).pos_m;
+      worst_landing_m = std::max(worst_landing_m, (feet[i] - mpc.foothold_m(i)).norm());
+    }
+    const bool started = previous_mode == GaitMode::Standing && gait.mode() != GaitMode::Standing;
+    starts += started ? 1 : 0;
+    previous_mode = gait.mode();
+    LipMpcInput in;
+    const bool stepping = fillContactsFromGait(gait, in);
+    if ((touchdown || started) && stepping) {
+      in.t_s = t;
+      in.com_pos_m << x, mp.com_height_m;
+      in.com_vel_m_s << v, 0.0;
+      in.foot_pos_m = feet;
+      in.command = command;
+      ASSERT_EQ(mpc.replan(in), qp::QpStatus::Solved);
+      ++replans;
+    }
+    for (int i = 0; i < kNumFeet; ++i) {
+      if (gait.foot(i).liftoff) {
+        ASSERT_TRUE(swing[i].start(feet[i], mpc.foothold_m(i), gait.schedule().swingDuration_s()));
+      }
+      if (!gait.foot(i).stance) feet[i] = swing[i].sample(gait.foot(i).swing_phase).pos_m;
+    }
+    // The pendulum over this tick.
+    Eigen::Vector2d zmp = x + v / w;  // standing: the capture point
+    if (stepping) {
+      // While stepping, the reference is the simulated pendulum itself.
+      worst_reference_m =
+          std::max(worst_reference_m, (mpc.comReference(t).pos_m.head<2>() - x).norm());
+      zmp.setZero();
+      int n = 0;
+      for (int i = 0; i < kNumFeet; ++i) {
+        if (!in.stance[i]) continue;
+        zmp += feet[i].head<2>();
+        ++n;
+      }
+      zmp /= n;
+    }
+    for (int a = 0; a < 2; ++a) {
+      const Eigen::Vector2d s = integrateLip(Eigen::Vector2d{x[a], v[a]}, zmp[a], dt, w);
+      x[a] = s(0);
+      v[a] = s(1);
+    }
+    t += dt;
+    if (tick == static_cast<int>(4.0 / dt)) x_at_4s = x;
+    if (tick == walk_ticks - 1) {
+      // Mean velocity over the last 2 s of walking: the command (3 %).
+      const Eigen::Vector2d mean = (x - x_at_4s) / 2.0;
+      EXPECT_LT((mean - cmd.head<2>()).norm(), 0.03 * cmd.head<2>().norm()) << mean.transpose();
+    }
+  }
+  EXPECT_EQ(starts, 1);  // no stop-and-go
+  EXPECT_GT(replans, 20);
+  EXPECT_EQ(gait.mode(), GaitMode::Standing);
+  EXPECT_LT(v.norm(), 1e-3);
+  // At rest over its four feet: the CoM inside the support rectangle, well away from its edges.
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  for (const Eigen::Vector3d& f : feet) centre += 0.25 * f.head<2>();
+  EXPECT_LT(std::abs(x.x() - centre.x()), 0.5 * kNominalFootX_m) << x.transpose();
+  EXPECT_LT(std::abs(x.y() - centre.y()), 0.5 * kNominalFootY_m) << x.transpose();
+  // Swing feet land exactly on the footholds planned before their lift-off.
+  EXPECT_LT(worst_landing_m, 1e-12);
+  EXPECT_LT(worst_reference_m, 1e-9);
 }
 
 TEST(LipMpc, ReplanAndReferencesAllocateNothing) {

@@ -73,6 +73,13 @@ struct ComReference {
   Eigen::Vector3d acc_m_s2 = Eigen::Vector3d::Zero();
 };
 
+// Fills the contact part of an MPC input from the gait at this tick: the feet that will swing
+// before the next touchdown (in swing now, or lifting off before it) land next; the other stance
+// feet carry the current ZMP; remaining_step_s is the gait's time to the next touchdown. Returns
+// false (input unchanged) when no touchdown is scheduled (standing). Replan with it at each
+// touchdown and at the tick the trot starts. Allocates nothing.
+bool fillContactsFromGait(const Gait& gait, LipMpcInput& input);
+
 class LipMpc {
  public:
   // Throws std::invalid_argument (field, expected, actual) on a non-finite or non-positive
