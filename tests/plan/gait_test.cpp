@@ -277,6 +277,33 @@ TEST(Gait, ContactRampsInAfterTouchdownAndOutBeforeLiftoff) {
   }
 }
 
+// Sum of the force-bound scales of all feet over one trot period after settling.
+double smallestRampSum(const GaitParams& p) {
+  GaitRecorder r(p);
+  for (int k = 0; k < 3 * GaitSchedule(p).periodTicks(); ++k) r.tick(true);
+  double smallest = kInf;
+  for (int k = 0; k < GaitSchedule(p).periodTicks(); ++k) {
+    r.tick(true);
+    double sum = 0.0;
+    for (int i = 0; i < kNumFeet; ++i) sum += r.gait.foot(i).contact_ramp;
+    smallest = std::min(smallest, sum);
+  }
+  return smallest;
+}
+
+TEST(Gait, RampsNeedAFourFootOverlapToKeepTwoFeetOfSupport) {
+  // Duty 0.55 at 0.6 s: 15 ticks on four feet at each exchange, more than the 10-tick ramps, so
+  // the landing pair has ramped in by the time the lifting pair ramps out: the bounds always add
+  // up to more than two full feet.
+  GaitParams overlap = trot();
+  overlap.duty_factor = 0.55;
+  EXPECT_GE(smallestRampSum(overlap), 2.0);
+  // Duty 0.5 has no overlap: the lifting pair ramps out while the other pair is still in the
+  // air, so just before the exchange only 2 x 1/n of a foot's bound is left (planning.md).
+  const GaitParams plain = trot();
+  EXPECT_NEAR(smallestRampSum(plain), 2.0 / plain.contact_ramp_ticks, 1e-12);
+}
+
 TEST(Gait, StoppingFinishesTheSwingThenStands) {
   const GaitParams p = trot();
   const GaitSchedule s(p);
