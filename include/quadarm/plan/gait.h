@@ -84,11 +84,12 @@ struct FootGait {
 
 // The state machine. Standing -> Trotting when a walk is requested: the clock is placed so that
 // the first pair (the pair of FL) lifts off after contact_ramp_ticks ticks, time for its force
-// bound to ramp down; each other foot joins the schedule at the start of its next scheduled stance
-// (until then it stays down). Trotting -> Stopping when the request ends: feet in swing, and stance
-// feet whose force ramp-down has begun, finish their swing; every other foot stays down. Stopping
-// -> Standing once all feet are down and settled out of the schedule; Stopping -> Trotting if a
-// walk is requested again. update() allocates nothing.
+// bound to ramp down; every other foot stays down until the schedule has it in stance at least
+// contact_ramp_ticks ticks before its lift-off (so its bound never jumps), then follows it.
+// Trotting -> Stopping when the request ends: feet in swing, and stance feet whose force ramp-down
+// has begun, finish their swing; every other foot stays down. Stopping -> Standing once all feet
+// are down and out of the schedule; Stopping -> Trotting if a walk is requested again. update()
+// allocates nothing.
 class Gait {
  public:
   explicit Gait(const GaitParams& params);
