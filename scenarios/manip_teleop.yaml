@@ -43,4 +43,13 @@ expect:
   base_ori_err_max_rad: {max: 0.02}
   ee_target_reachable_fraction: {min: 1.0}
   qp_fallback_ticks: {max: 0}
+  nonfinite_state_ticks: {max: 0}
   torque_clipped_ticks: {max: 0}
+  torque_saturated_ticks: {max: 0}
+  friction_violation_ticks: {max: 0}
+  joint_pos_over_limit_ticks: {max: 0}
+  joint_speed_over_limit_ticks: {max: 0}
+  self_collision_ticks: {max: 0}
+  torque_chatter_ticks: {max: 0}
+  foot_slip_path_m: {max: 0.005}
+  ee_cmd_refused_max_m: {max: 0.001}

@@ -16,3 +16,8 @@ expect:
   base_drift_xy_m: {max: 0.02}
   torque_clipped_ticks: {max: 0}
   nonfinite_state_ticks: {max: 0}
+  joint_pos_over_limit_ticks: {max: 0}
+  joint_speed_over_limit_ticks: {max: 0}
+  self_collision_ticks: {max: 0}
+  torque_chatter_ticks: {max: 0}
+  foot_slip_path_m: {max: 0.005}

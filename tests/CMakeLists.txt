@@ -17,10 +17,19 @@ quadarm_test(wbc_tests SOURCES wbc/stand_controller_test.cpp wbc/tasks_test.cpp
 add_dependencies(app_tests quadarm)
 
 # The paper's experiments as closed-loop checks: each scenario's own `expect` block decides.
-foreach(scenario stand manip_teleop manip_reach_ground manip_reach_far)
+foreach(scenario stand manip_teleop manip_reach_ground manip_reach_far manip_fast manip_payload
+                 manip_push)
   add_test(NAME scenario_${scenario}
            COMMAND quadarm run ${PROJECT_SOURCE_DIR}/scenarios/${scenario}.yaml --headless)
 endforeach()
+# The soaks in short (issue 8): 20 s of each, two seeds of the nervous operator.
+foreach(seed 1 2)
+  add_test(NAME scenario_manip_soak_20s_seed${seed}
+           COMMAND quadarm run ${PROJECT_SOURCE_DIR}/scenarios/manip_soak.yaml --headless
+                   --duration 20 --seed ${seed})
+endforeach()
+add_test(NAME scenario_manip_abuse_20s
+         COMMAND quadarm run ${PROJECT_SOURCE_DIR}/scenarios/manip_abuse.yaml --headless --duration 20)
 
 add_executable(wbc_bench ${PROJECT_SOURCE_DIR}/bench/wbc_bench.cpp)
 target_link_libraries(wbc_bench PRIVATE quadarm_wbc quadarm_sim benchmark::benchmark)

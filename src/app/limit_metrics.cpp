@@ -29,8 +29,7 @@ bool LimitMetrics::inPushWindow(double t_s) const {
   return false;
 }
 
-const LimitTick& LimitMetrics::update(const sim::Simulation& sim,
-                                      const control::RobotState& state,
+const LimitTick& LimitMetrics::update(const sim::Simulation& sim, const control::RobotState& state,
                                       const control::JointCommand& command,
                                       const control::TrackingDiagnostics* tracking) {
   tick_ = LimitTick{};
@@ -68,7 +67,8 @@ const LimitTick& LimitMetrics::update(const sim::Simulation& sim,
   have_prev_ = true;
 
   // Sliding path of each foot while it touches the ground: the velocity of the foot's material
-  // point at the bottom of the sphere (centre velocity + w x (-r z)); a rolling foot does not slide.
+  // point at the bottom of the sphere (centre velocity + w x (-r z)); a rolling foot does not
+  // slide.
   const mjData& d = sim.mjdata();
   if (foot_sites_[0] < 0) {  // the scene's ids, not the controller model's
     for (int f = 0; f < kNumFeet; ++f) {

@@ -34,8 +34,10 @@ std::vector<TimelineEvent> expandRandomTeleop(const TimelineEvent& event, unsign
     if (unit(rng) >= kLetGoProbability) {
       // Linear only, angular only, or both, each of random size up to its maximum.
       const double kind = unit(rng);
-      if (kind < 0.75) twist.ee_twist.head<3>() = r.max_linear_m_s * unit(rng) * randomDirection(rng);
-      if (kind >= 0.5) twist.ee_twist.tail<3>() = r.max_angular_rad_s * unit(rng) * randomDirection(rng);
+      if (kind < 0.75)
+        twist.ee_twist.head<3>() = r.max_linear_m_s * unit(rng) * randomDirection(rng);
+      if (kind >= 0.5)
+        twist.ee_twist.tail<3>() = r.max_angular_rad_s * unit(rng) * randomDirection(rng);
     }
     out.push_back(twist);
     t += twist.for_s;
@@ -56,8 +58,8 @@ std::vector<TimelineEvent> expandRandomTeleop(const TimelineEvent& event, unsign
       } else {
         const double heading = between(-M_PI, M_PI);
         push.push.body = "trunk";
-        push.push.force_N = r.push_trunk_force_N *
-                            Eigen::Vector3d(std::cos(heading), std::sin(heading), 0.0);
+        push.push.force_N =
+            r.push_trunk_force_N * Eigen::Vector3d(std::cos(heading), std::sin(heading), 0.0);
       }
       push.push.start_s = push.at_s;
       push.push.duration_s = push.for_s;
@@ -78,9 +80,8 @@ std::vector<TimelineEvent> expandTimeline(const std::vector<TimelineEvent>& time
     const std::vector<TimelineEvent> expanded = expandRandomTeleop(e, run_seed);
     out.insert(out.end(), expanded.begin(), expanded.end());
   }
-  std::stable_sort(out.begin(), out.end(), [](const TimelineEvent& a, const TimelineEvent& b) {
-    return a.at_s < b.at_s;
-  });
+  std::stable_sort(out.begin(), out.end(),
+                   [](const TimelineEvent& a, const TimelineEvent& b) { return a.at_s < b.at_s; });
   return out;
 }
 

@@ -1,8 +1,8 @@
 #include "quadarm/app/run.h"
 
 #include <chrono>
-#include <ctime>
 #include <cmath>
+#include <ctime>
 #include <memory>
 #include <ostream>
 
@@ -183,6 +183,7 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
   m["torque_saturated_ticks"] = cc.torque_saturated_ticks;
   m["friction_violation_ticks"] = cc.friction_violation_ticks;
   m["self_collision_ticks"] = sc.self_collision_ticks;
+  m["self_collision_first"] = sc.self_collision_first;
   m["base_z_min_m"] = sc.base_z_min_m;
   m["base_drift_xy_m"] = drift_xy_m;
   m["base_tilt_max_rad"] = tilt_max_rad;

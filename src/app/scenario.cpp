@@ -165,17 +165,18 @@ TimelineEvent readEvent(const YamlReader& in, const YAML::Node& node, const std:
     RandomTeleop& out = e.random;
     if (r["seed"]) out.seed = static_cast<unsigned>(in.number(r["seed"], f + ".seed", 0, 1e9));
     if (r["max_linear_m_s"]) {
-      out.max_linear_m_s = in.number(r["max_linear_m_s"], f + ".max_linear_m_s", 0.0,
-                                     kMaxLinearSpeed_m_s);
+      out.max_linear_m_s =
+          in.number(r["max_linear_m_s"], f + ".max_linear_m_s", 0.0, kMaxLinearSpeed_m_s);
     }
     if (r["max_angular_rad_s"]) {
-      out.max_angular_rad_s = in.number(r["max_angular_rad_s"], f + ".max_angular_rad_s", 0.0,
-                                        kMaxAngularSpeed_rad_s);
+      out.max_angular_rad_s =
+          in.number(r["max_angular_rad_s"], f + ".max_angular_rad_s", 0.0, kMaxAngularSpeed_rad_s);
     }
     if (r["hold_s"]) {
       const Eigen::Vector2d hold = in.vector<2>(r["hold_s"], f + ".hold_s", 0.01, kMaxDuration_s);
-      if (hold[0] > hold[1]) in.fail(r["hold_s"], f + ".hold_s", "[min, max] with min <= max",
-                                     YamlReader::describe(r["hold_s"]));
+      if (hold[0] > hold[1])
+        in.fail(r["hold_s"], f + ".hold_s", "[min, max] with min <= max",
+                YamlReader::describe(r["hold_s"]));
       out.hold_min_s = hold[0];
       out.hold_max_s = hold[1];
     }
@@ -190,9 +191,9 @@ TimelineEvent readEvent(const YamlReader& in, const YAML::Node& node, const std:
     if (r["push_every_s"]) {
       const Eigen::Vector2d every =
           in.vector<2>(r["push_every_s"], f + ".push_every_s", 0.05, kMaxDuration_s);
-      if (every[0] > every[1]) in.fail(r["push_every_s"], f + ".push_every_s",
-                                       "[min, max] with min <= max",
-                                       YamlReader::describe(r["push_every_s"]));
+      if (every[0] > every[1])
+        in.fail(r["push_every_s"], f + ".push_every_s", "[min, max] with min <= max",
+                YamlReader::describe(r["push_every_s"]));
       out.push_every_min_s = every[0];
       out.push_every_max_s = every[1];
     }

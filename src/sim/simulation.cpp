@@ -89,13 +89,21 @@ void Simulation::enableArmSelfCollision() {
   }
 }
 
-bool Simulation::selfCollisionNow() const {
+bool Simulation::selfCollisionNow() {
   for (int i = 0; i < data_->ncon; ++i) {
     const mjContact& c = data_->contact[i];
     const int b1 = model_->geom_bodyid[c.geom1];
     const int b2 = model_->geom_bodyid[c.geom2];
     if (model_->body_rootid[b1] == 0 || model_->body_rootid[b2] == 0) continue;
-    if (arm_body_[b1] != arm_body_[b2]) return true;
+    if (arm_body_[b1] == arm_body_[b2]) continue;
+    if (counters_.self_collision_first.empty()) {
+      const char* n1 = mj_id2name(model_.get(), mjOBJ_GEOM, c.geom1);
+      const char* n2 = mj_id2name(model_.get(), mjOBJ_GEOM, c.geom2);
+      counters_.self_collision_first = std::string("geom '") + (n1 ? n1 : "?") + "' touched '" +
+                                       (n2 ? n2 : "?") + "' at t = " + std::to_string(data_->time) +
+                                       " s";
+    }
+    return true;
   }
   return false;
 }

@@ -83,8 +83,7 @@ void updateFrictionTask(const Contacts& contacts, const FrictionParams& params, 
     task.D.block<1, 3>(row + 4, col) = scale * (-t2 - slope * n).transpose();
     task.D.block<1, 3>(row + 5, col) = scale * n.transpose();  // n.f <= f_max * ramp
     const double f_max = std::max(params.f_min_N, params.f_max_N * contacts.force_max_scale[f]);
-    task.f.segment<kFrictionRowsPerFoot>(row) << -scale * params.f_min_N, 0, 0, 0, 0,
-        scale * f_max;
+    task.f.segment<kFrictionRowsPerFoot>(row) << -scale * params.f_min_N, 0, 0, 0, 0, scale * f_max;
   }
 }
 
@@ -124,27 +123,114 @@ void updateJointLimitTask(const model::RobotModel& model, const model::VectorQ& 
     const double qj = q[7 + j];
     const double qdj = v[L::kBaseDofs + j];
     // Speed limits reached within dt.
-    const double upper_speed = (lim.qd_max_rad_s - qdj) / dt;
-    const double lower_speed = (-lim.qd_max_rad_s - qdj) / dt;
+    const double qd_max = params.speed_fraction * lim.qd_max_rad_s;
+    const double upper_speed = (qd_max - qdj) / dt;
+    const double lower_speed = (-qd_max - qdj) / dt;
     double upper = upper_speed;
     double lower = lower_speed;
-    if (lim.position_limited) {
-      // q + qd dt + qdd dt^2 / 2 stays inside [q_min, q_max] (eq. 14-15).
-      upper = std::min(upper, 2.0 / (dt * dt) * (lim.q_max_rad - qj - qdj * dt));
-      lower = std::max(lower, 2.0 / (dt * dt) * (lim.q_min_rad - qj - qdj * dt));
+    const bool banded =
+        std::isfinite(params.band_min_rad[j]) || std::isfinite(params.band_max_rad[j]);
+    if (lim.position_limited || banded) {
+      // q + qd dt + qdd dt^2 / 2 stays inside [q_min, q_max] less the margin (eq. 14-15).
+      double q_max = params.band_max_rad[j], q_min = params.band_min_rad[j];
+      if (lim.position_limited) {
+        q_max = std::min(q_max, lim.q_max_rad - params.position_margin_rad);
+        q_min = std::max(q_min, lim.q_min_rad + params.position_margin_rad);
+      }
+      const double T = params.position_lookahead_s > 0.0 ? params.position_lookahead_s : dt;
+      upper = std::min(upper, 2.0 / (T * T) * (q_max - qj - qdj * T));
+      lower = std::max(lower, 2.0 / (T * T) * (q_min - qj - qdj * T));
     }
     // Each box alone is never empty; their intersection is when the position bound on one side
     // lies beyond the speed bound on the other (past a limit, or racing toward it). Then return
     // as fast as the speed limit allows: the speed bound on the far side wins.
     if (upper < lower) {
-      if (upper < lower_speed) upper = lower;  // past q_max: come back at up to -qd_max
-      else lower = upper;                      // past q_min: come back at up to +qd_max
+      if (upper < lower_speed)
+        upper = lower;  // past q_max: come back at up to -qd_max
+      else
+        lower = upper;  // past q_min: come back at up to +qd_max
     }
     const double scale = dt / lim.qd_max_rad_s;  // 1 / (qd_max / dt)
     task.D(j, L::jointVdot(j)) = scale;
     task.f[j] = scale * upper;
     task.D(kNumJoints + j, L::jointVdot(j)) = -scale;
     task.f[kNumJoints + j] = -scale * lower;
+  }
+}
+
+SelfCollisionParams armSelfCollisionParams(const model::RobotModel& model) {
+  const mjModel& m = model.mj();
+  SelfCollisionParams p;
+  const int trunk_geom = mj_name2id(&m, mjOBJ_GEOM, "trunk");
+  if (trunk_geom < 0) throw model::ModelError(model.path() + ": geom 'trunk' not found");
+  p.trunk_half_extent_m = Eigen::Vector3d(m.geom_size + 3 * trunk_geom);
+  const char* bodies[kSelfCollisionRows] = {"arm_link3", "arm_link5"};
+  const double radii_m[kSelfCollisionRows] = {0.04, 0.033};  // housing, wrist capsule
+  for (int i = 0; i < kSelfCollisionRows; ++i) {
+    p.points[i].body = mj_name2id(&m, mjOBJ_BODY, bodies[i]);
+    if (p.points[i].body < 0)
+      throw model::ModelError(model.path() + ": body '" + bodies[i] + "' not found");
+    p.points[i].radius_m = radii_m[i];
+  }
+  return p;
+}
+
+void updateSelfCollisionTask(const model::RobotDynamics& dyn, const model::VectorV& v,
+                             const SelfCollisionParams& params, qp::Task& task) {
+  task.D.setZero();
+  task.f.setZero();
+  const mjModel& m = dyn.model().mj();
+  const mjData& d = dyn.mjdata();
+  Eigen::Matrix<double, 3, L::kNumVdot, Eigen::RowMajor> jacp;
+  const double T = params.lookahead_s;
+  const double k = 2.0 / (T * T);
+  for (int i = 0; i < kSelfCollisionRows; ++i) {
+    const ArmPointGuard& g = params.points[i];
+    const Eigen::Vector3d p_world(d.xpos + 3 * g.body);
+    const Eigen::Vector3d p = dyn.base_R.transpose() * (p_world - dyn.base_pos_m);  // base frame
+    const Eigen::Vector3d closest =
+        p.cwiseMax(-params.trunk_half_extent_m).cwiseMin(params.trunk_half_extent_m);
+    const Eigen::Vector3d away = p - closest;
+    const double gap = away.norm() - g.radius_m;
+    if (gap > params.activation_m || away.norm() < 1e-9) continue;  // far away (or inside)
+    // Relative motion of the point and the trunk in the base frame: only the joints move the
+    // point relative to the box (the base's columns move both); Jdot v is neglected within the
+    // margin.
+    mj_jac(&m, &d, jacp.data(), nullptr, p_world.data(), g.body);
+    const Eigen::Vector3d n = dyn.base_R * (away / away.norm());  // world
+    Eigen::Matrix<double, 1, L::kNumVdot> row = n.transpose() * jacp;
+    row.head<L::kBaseDofs>().setZero();
+    const double gap_rate = row.dot(v);
+    // gap + gap_rate T + gap_acc T^2 / 2 >= margin  <=>  -gap_acc <= k (gap + gap_rate T - margin).
+    // Divided by k margin, so the row's slack is in margins, like the joint limits' fractions.
+    const double scale = 1.0 / (k * params.margin_m);
+    task.D.block<1, L::kNumVdot>(i, 0) = -scale * row;
+    task.f[i] = scale * k * (gap + gap_rate * T - params.margin_m);
+  }
+}
+
+std::vector<SingularBand> armSingularBands() {
+  constexpr int kJ3 = control::kFirstArmJoint + 2, kJ5 = control::kFirstArmJoint + 4;
+  return {SingularBand{kJ3, M_PI, 0.0, 0.25}, SingularBand{kJ5, 0.0, 2.0 * M_PI, 0.25}};
+}
+
+void singularBandBounds(const std::vector<SingularBand>& bands, const model::VectorQ& q,
+                        JointLimitParams& params) {
+  params.band_min_rad = JointLimitParams::unboundedJoints(-1.0);
+  params.band_max_rad = JointLimitParams::unboundedJoints(1.0);
+  for (const SingularBand& b : bands) {
+    const double qj = q[7 + b.joint];
+    if (b.period_rad > 0.0) {
+      // Between two singular values center + k period and center + (k + 1) period.
+      const double k = std::floor((qj - b.center_rad) / b.period_rad);
+      const double below = b.center_rad + k * b.period_rad;
+      params.band_min_rad[b.joint] = below + b.half_width_rad;
+      params.band_max_rad[b.joint] = below + b.period_rad - b.half_width_rad;
+    } else if (qj < b.center_rad) {
+      params.band_max_rad[b.joint] = b.center_rad - b.half_width_rad;
+    } else {
+      params.band_min_rad[b.joint] = b.center_rad + b.half_width_rad;
+    }
   }
 }
 
@@ -201,8 +287,8 @@ void updateBaseSafeSetTask(const model::RobotDynamics& dyn, const model::VectorV
     // pdd = (A_G,lin vdot + Adot_G,lin v) / m, so -n.pdd <= k (n.(p + pd T - a) - margin).
     const int row = 6 + e;
     task.D.block<1, L::kNumVdot>(row, 0) = -inv_m * n.transpose() * dyn.A_G.topRows<2>();
-    task.f[row] = k * (n.dot(p + pd * T - a) - params.com_margin_m) +
-                  inv_m * n.dot(dyn.Adot_G_v.head<2>());
+    task.f[row] =
+        k * (n.dot(p + pd * T - a) - params.com_margin_m) + inv_m * n.dot(dyn.Adot_G_v.head<2>());
   }
 }
 

@@ -29,8 +29,12 @@ WholeBodyCore::WholeBodyCore(const model::RobotModel& model, const CoreConfig& c
   swing_ = makeTask("swing_force", kSwingForceRows, 0);
   friction_ = makeTask("friction", 0, kFrictionRows);
   torque_ = makeTask("torque_limits", 0, kTorqueLimitRows);
+  joint_limits_ = makeTask("joint_position_speed", 0, kJointLimitRows);
+  self_collision_ = makeTask("self_collision", 0, kSelfCollisionRows);
+  self_collision_params_ = armSelfCollisionParams(model);
   levels_ = {qp::stackTasks("physics", {dynamics_, swing_, friction_, torque_}),
-             makeTask("contacts", kContactRows, 0), makeTask("joint_limits", 0, kJointLimitRows)};
+             makeTask("contacts", kContactRows, 0),
+             qp::stackTasks("joint_limits", {joint_limits_, self_collision_})};
   std::vector<qp::Task> mode = stack_.makeLevels();
   mode_levels_ = static_cast<int>(mode.size());
   for (qp::Task& t : mode) levels_.push_back(std::move(t));
@@ -48,6 +52,7 @@ void WholeBodyCore::reset(const control::RobotState& state) {
   const model::VectorQ q = model::withUnitQuaternion(state.q);
   dyn_.update(q, state.v);
   stack_.reset(dyn_, q);
+  singularBandBounds(config_.singular_bands, q, config_.joint_limits);
   posture_ = q;
   have_solution_ = false;
   failures_in_a_row_ = 0;
@@ -61,7 +66,9 @@ void WholeBodyCore::buildCoreLevels(const model::VectorQ& q, const model::Vector
   updateTorqueLimitTask(dyn_, torque_);
   copyRowsInto({&dynamics_, &swing_, &friction_, &torque_}, levels_[kLevelPhysics]);
   updateContactTask(dyn_, contacts_, levels_[kLevelContacts]);
-  updateJointLimitTask(model_, q, v, config_.joint_limits, levels_[kLevelJointLimits]);
+  updateJointLimitTask(model_, q, v, config_.joint_limits, joint_limits_);
+  updateSelfCollisionTask(dyn_, v, self_collision_params_, self_collision_);
+  copyRowsInto({&joint_limits_, &self_collision_}, levels_[kLevelJointLimits]);
 }
 
 bool WholeBodyCore::forcesKeepFriction(const VectorY& y) const {
@@ -111,10 +118,9 @@ void WholeBodyCore::compute(const control::RobotState& state, const control::Ope
   dyn_.update(q, state.v);
   stack_.updateContacts(dyn_, contacts_);
   buildCoreLevels(q, state.v);
-  const TickContext tick{dyn_,      q, state.v, op, contacts_, config_.control_dt_s,
-                         failures_in_a_row_ > 0};
-  stack_.updateLevels(tick,
-                      std::span<qp::Task>(levels_).subspan(kFirstModeLevel, mode_levels_));
+  const TickContext tick{
+      dyn_, q, state.v, op, contacts_, config_.control_dt_s, failures_in_a_row_ > 0};
+  stack_.updateLevels(tick, std::span<qp::Task>(levels_).subspan(kFirstModeLevel, mode_levels_));
   updateRegularisationTask(config_.regularisation, q, state.v, posture_, levels_.back());
 
   const qp::HqpStatus status = solver_.solve(levels_);
@@ -155,7 +161,8 @@ void WholeBodyCore::writeDiagnostics(qp::HqpStatus status, bool solved) {
   tracking_.qp_failed_level = -1;
   const auto& diagnostics = solver_.diagnostics();
   for (int p = 0; p < tracking_.num_levels; ++p) {
-    tracking_.level_slack[p] = std::hypot(diagnostics[p].eq_residual_norm, diagnostics[p].slack_norm);
+    tracking_.level_slack[p] =
+        std::hypot(diagnostics[p].eq_residual_norm, diagnostics[p].slack_norm);
     if (!solved && tracking_.qp_failed_level < 0 && diagnostics[p].status != qp::QpStatus::Solved)
       tracking_.qp_failed_level = p;
   }

@@ -131,7 +131,7 @@ TEST_F(TasksTest, FrictionRowsAreThePyramidInscribedInTheConeAndSwingFeetCarryNo
 
 TEST_F(TasksTest, JointLimitBoundsStopTheTaylorPredictionAtTheLimit) {
   qp::Task task = makeTask("joint_limits", 0, kJointLimitRows);
-  const JointLimitParams params{0.002, 4.0};
+  const JointLimitParams params{0.002, 4.0, 0.0, 0.0, 1.0};  // no margins: the physical limits
   const double dt = params.lookahead_k * params.control_dt_s;
   for (int c = 0; c < 10; ++c) {
     const model::VectorQ q = test::randomConfiguration(robot(), rng);
@@ -165,7 +165,7 @@ TEST_F(TasksTest, JointLimitBoundsStopTheTaylorPredictionAtTheLimit) {
 
 TEST_F(TasksTest, JointLimitBoxNeverInvertsAndBringsAJointBack) {
   qp::Task task = makeTask("joint_limits", 0, kJointLimitRows);
-  const JointLimitParams params{0.002, 4.0};
+  const JointLimitParams params{0.002, 4.0, 0.0, 0.0, 1.0};  // no margins: the physical limits
   const double dt = params.lookahead_k * params.control_dt_s;
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   for (int c = 0; c < 200; ++c) {

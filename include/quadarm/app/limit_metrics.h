@@ -30,8 +30,8 @@ struct LimitTick {
 };
 
 struct LimitMetricsSettings {
-  double speed_tolerance = 0.05;       // a speed counts as over its limit beyond 5 %
-  double push_window_s = 0.5;          // after a push starts, counted apart
+  double speed_tolerance = 0.05;         // a speed counts as over its limit beyond 5 %
+  double push_window_s = 0.5;            // after a push starts, counted apart
   double chatter_threshold_frac = 0.10;  // of the motor limit, per tick
 };
 

@@ -14,8 +14,9 @@ namespace quadarm::control {
 
 // Counters a controller reports for the run metrics.
 struct ControllerCounters {
-  long qp_fallback_ticks = 0;      // ticks where the QP did not solve and the fallback acted
-  long nonfinite_state_ticks = 0;  // ticks where the state had NaN/inf and the safe command was sent
+  long qp_fallback_ticks = 0;  // ticks where the QP did not solve and the fallback acted
+  long nonfinite_state_ticks =
+      0;  // ticks where the state had NaN/inf and the safe command was sent
   // Ticks where the controller's own eq. (11) torque exceeded a motor limit before any clamp.
   long torque_saturated_ticks = 0;
   // Ticks where a commanded stance force left the controller's friction pyramid or its normal

@@ -10,11 +10,11 @@
 //   2. acceleration: the reference velocity moves toward that twist by at most acc_max dt
 //      (linear) and alpha_max dt (angular) per tick, so a joystick step becomes a ramp;
 //   3. reachable set: the reference stays inside a box around where manipulation began, above a
-//      minimum height, within a sphere around the shoulder (the arm's reach plus the torso's range),
-//      within a cone of orientations around the start orientation, and out of keep-out boxes around
-//      the robot's own body (trunk and legs, the arm's base), given in the measured base frame.
-//      Each boundary caps the velocity toward it at sqrt(2 a d) (d: distance left), so the
-//      reference brakes within its acceleration limit and stops on the boundary;
+//      minimum height, within a sphere around the shoulder (the arm's reach plus the torso's
+//      range), within a cone of orientations around the start orientation, and out of keep-out
+//      boxes around the robot's own body (trunk and legs, the arm's base), given in the measured
+//      base frame. Each boundary caps the velocity toward it at sqrt(2 a d) (d: distance left), so
+//      the reference brakes within its acceleration limit and stops on the boundary;
 //   4. it never runs away: the component of the velocity that would increase the tracking error
 //      beyond max_tracking_error_m is removed the same way;
 //   5. frozen: while the whole-body controller is in its fallback the reference does not move.
@@ -36,21 +36,20 @@ struct KeepOutBox {
 struct EeGovernorLimits {
   // Half extents of the allowed box around the start position, world axes (m).
   Eigen::Vector3d box_half_extent_m{0.35, 0.30, 0.30};
-  double min_height_m = 0.02;           // above z = 0 (m)
-  double reach_radius_m = 1.0;          // from the shoulder (arm j2) at the start (m)
-  double max_rotation_rad = 1.2;        // from the start orientation
-  double acc_max_m_s2 = 6.0;            // linear acceleration of the reference
-  double alpha_max_rad_s2 = 12.0;        // angular acceleration of the reference
-  double speed_margin = 0.8;            // fraction of each joint's speed limit the reference uses
-  double torso_speed_m_s = 0.10;        // the torso's share: its "speed limit" per axis
-  double torso_rate_rad_s = 0.30;
-  double max_tracking_error_m = 0.03;   // the reference does not run further ahead than this
-  double hand_radius_m = 0.06;          // the hand's size around the EE point, for the keep-outs
+  double min_height_m = 0.02;     // above z = 0 (m)
+  double reach_radius_m = 1.0;    // from the shoulder (arm j2) at the start (m)
+  double max_rotation_rad = 1.2;  // from the start orientation
+  double acc_max_m_s2 = 6.0;      // linear acceleration of the reference
+  double alpha_max_rad_s2 = 3.0;  // angular acceleration of the reference
+  double speed_margin = 0.8;      // fraction of each joint's speed limit the reference uses
+  double torso_speed_m_s = 0.10;  // the torso's share: its "speed limit" per axis
+  double torso_rate_rad_s = 0.15;
+  double max_tracking_error_m = 0.03;  // the reference does not run further ahead than this
+  double hand_radius_m = 0.06;         // the hand's size around the EE point, for the keep-outs
   // Trunk and legs (trunk box 0.647 x 0.150 x 0.112 m, legs to 0.45 m below, feet at y +-0.14 m),
   // and the arm's base column; base frame (m).
-  std::array<KeepOutBox, 2> keep_out{
-      KeepOutBox{{-0.40, -0.20, -0.55}, {0.40, 0.20, 0.06}},
-      KeepOutBox{{0.00, -0.07, 0.06}, {0.20, 0.07, 0.22}}};
+  std::array<KeepOutBox, 2> keep_out{KeepOutBox{{-0.40, -0.20, -0.55}, {0.40, 0.20, 0.06}},
+                                     KeepOutBox{{0.00, -0.07, 0.06}, {0.20, 0.07, 0.22}}};
 };
 
 // What the governor needs of the robot each tick.
@@ -62,7 +61,7 @@ struct EeGovernorInput {
   Eigen::Vector3d base_pos_m = Eigen::Vector3d::Zero();  // measured
   Eigen::Matrix3d base_R = Eigen::Matrix3d::Identity();
   Eigen::Vector3d ee_pos_m = Eigen::Vector3d::Zero();  // measured
-  bool frozen = false;  // the controller is in its fallback
+  bool frozen = false;                                 // the controller is in its fallback
 };
 
 class EeGovernor {

@@ -43,6 +43,7 @@ struct SimCounters {
   // Control periods in which an arm geom touched the trunk or a leg (robot-robot contacts are
   // simulated between the arm and the rest of the robot, docs/metrics.md).
   long self_collision_ticks = 0;
+  std::string self_collision_first;  // the first such contact: which geoms, when
 };
 
 class Simulation {
@@ -81,7 +82,7 @@ class Simulation {
  private:
   void applyPushes();
   void checkFall();
-  bool selfCollisionNow() const;
+  bool selfCollisionNow();
   void enableArmSelfCollision();
 
   model::MjModelPtr model_;

@@ -21,13 +21,13 @@
 namespace quadarm::wbc {
 
 struct ManipulationConfig : CoreConfig {
-  PoseGains ee_gains{1000.0, 75.0, 1000.0, 75.0};
+  PoseGains ee_gains{2000.0, 90.0, 1000.0, 75.0};
   PoseGains base_gains{400.0, 100.0, 400.0, 100.0};
-  double ee_ki_lin = 4000.0;           // 1/s^3; Routh: stable while < kp * kd
-  double ee_ki_ang = 4000.0;           // 1/s^3
+  double ee_ki_lin = 15000.0;          // 1/s^3; Routh: stable while < kp * kd
+  double ee_ki_ang = 15000.0;          // 1/s^3
   double ee_integral_max_m_s2 = 30.0;  // the integral term's largest linear acceleration
   double ee_integral_max_rad_s2 = 30.0;
-  double ee_integral_leak_s = 5.0;     // the integral decays with this time constant
+  double ee_integral_leak_s = 5.0;  // the integral decays with this time constant
   SafeSetParams safe_set;
   plan::EeGovernorLimits ee_limits;
 };

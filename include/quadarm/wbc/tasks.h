@@ -4,6 +4,8 @@
 // and bounds, never by resizing. Call the matching `make*Task()` once at setup to get a Task of the
 // right shape; the `update*` functions then only overwrite values and allocate nothing.
 #include <array>
+#include <limits>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -42,7 +44,63 @@ double inscribedPyramidSlope(double mu);
 struct JointLimitParams {
   double control_dt_s = 0.002;
   double lookahead_k = 4.0;  // the Taylor look-ahead dt = k * control_dt (eq. 13-15)
+  // The position bounds use a longer look-ahead of their own: with dt = 8 ms a joint reaching its
+  // bound is stopped within a few ticks, a torque step that shakes the whole robot; with 0.1 s it
+  // slows down as it approaches (speed about distance / 0.05 s), smoothly. 0: use lookahead_k.
+  double position_lookahead_s = 0.1;
+  // The controller aims inside the physical limits by these margins, so that tracking error and
+  // the discrete look-ahead do not carry a joint onto (or a hair past) its real limit.
+  double position_margin_rad = 0.02;
+  double speed_fraction = 0.95;  // of each joint's speed limit
+  // Extra position bounds per joint (rad; +-inf for none), inside which the joint must stay on
+  // top of its range: the side of a kinematic singularity it started on (singularBandBounds).
+  std::array<double, control::kNumJoints> band_min_rad = unboundedJoints(-1.0);
+  std::array<double, control::kNumJoints> band_max_rad = unboundedJoints(1.0);
+
+  static std::array<double, control::kNumJoints> unboundedJoints(double sign) {
+    std::array<double, control::kNumJoints> a{};
+    a.fill(sign * std::numeric_limits<double>::infinity());
+    return a;
+  }
 };
+
+// The arm's links kept off the trunk: points of the arm (the elbow and the wrist, with the radius
+// of the link around them) stay at least `margin_m` from the trunk's box, by a look-ahead bound
+// on their acceleration along the direction away from the box's closest point (base frame).
+// A point further than `activation_m` from the box has a zero row. The hand itself is kept away by
+// the reference governor's keep-out boxes. 2 rows (m/s^2).
+inline constexpr int kSelfCollisionRows = 2;
+struct ArmPointGuard {
+  int body = -1;           // the arm body whose origin is guarded
+  double radius_m = 0.04;  // of the link around it
+};
+struct SelfCollisionParams {
+  double margin_m = 0.03;
+  double activation_m = 0.15;
+  double lookahead_s = 0.06;
+  Eigen::Vector3d trunk_half_extent_m{0.3235, 0.075, 0.056};  // the trunk box, base frame
+  std::array<ArmPointGuard, kSelfCollisionRows> points{};
+};
+// The elbow (arm_link3 housing) and wrist (arm_link5) guards, and the trunk box, from the model.
+SelfCollisionParams armSelfCollisionParams(const model::RobotModel& model);
+void updateSelfCollisionTask(const model::RobotDynamics& dyn, const model::VectorV& v,
+                             const SelfCollisionParams& params, qp::Task& task);
+
+// A kinematic singularity of one joint: the arm is singular where the joint is at center (mod
+// period, 0 for a single one). Near it the EE task asks for unbounded joint rates, and crossing
+// it flips the inverse-kinematics branch (the elbow or wrist flips). The joint is kept on the
+// side it is on at reset, half_width away.
+struct SingularBand {
+  int joint = 0;  // 0..17
+  double center_rad = 0.0;
+  double period_rad = 0.0;  // 0: a single singular value; 2 pi for a continuous joint
+  double half_width_rad = 0.25;
+};
+// The Jaco-2 arm's: elbow stretched (j3 = pi) and wrist axes j4, j6 aligned (j5 = 0 mod 2 pi).
+std::vector<SingularBand> armSingularBands();
+// Writes into params the bounds that keep each band's joint on its current side.
+void singularBandBounds(const std::vector<SingularBand>& bands, const model::VectorQ& q,
+                        JointLimitParams& params);
 
 // A pose and its derivatives, all in the world frame.
 struct PoseReference {
@@ -99,11 +157,12 @@ void updateJointLimitTask(const model::RobotModel& model, const model::VectorQ& 
 // Rows: height 2 (scale 1 m/s^2), tilt 4 (1 rad/s^2), CoM 4 (1 m/s^2). Needs four stance feet;
 // with fewer the CoM rows are zero (the loco-manipulation stacks bring their own).
 struct SafeSetParams {
-  double height_min_m = 0.30;      // trunk origin above the mean stance-foot height
-  double height_max_m = 0.50;
-  double tilt_max_rad = 0.35;      // about 20 deg
-  double com_margin_m = 0.04;      // inside the support polygon's edges
-  double lookahead_s = 0.10;       // the Taylor look-ahead of the bounds
+  double height_min_m = 0.30;  // trunk origin above the mean stance-foot height
+  double height_max_m = 0.47;
+  double tilt_max_rad = 0.35;  // about 20 deg
+  double com_margin_m = 0.08;  // inside the support polygon's edges (the arm and the torso's
+                               // own accelerations move the CoP beyond the CoM)
+  double lookahead_s = 0.10;   // the Taylor look-ahead of the bounds
 };
 void updateBaseSafeSetTask(const model::RobotDynamics& dyn, const model::VectorV& v,
                            const Contacts& contacts, const SafeSetParams& params, qp::Task& task);

@@ -10,7 +10,8 @@
 //                 and torques have a motion (docs/wbc.md). Hence eq. (11) stays inside the motor
 //                 limits without a clamp;
 //   contacts:     no contact motion (3) of the stance feet; its residual is planned slip;
-//   joint_limits: position look-ahead (13-15) and speed limits, as acceleration bounds;
+//   joint_limits: position look-ahead (13-15) and speed limits, as acceleration bounds, the
+//                 arm's singular bands, and the elbow and wrist kept off the trunk;
 //   ...the mode's levels (manipulation: base safe set, end effector, base pose)...
 //   regularisation: small accelerations and forces, joints gently toward a posture.
 #include <span>
@@ -35,6 +36,8 @@ struct CoreConfig {
   double damp_kp_Nm_rad = 150.0;
   double damp_kd_Nm_s_rad = 5.0;
   int qp_max_iterations = 200;  // per level
+  // Joints kept on their side of a kinematic singularity, inside the joint-limit level.
+  std::vector<SingularBand> singular_bands = armSingularBands();
 };
 
 // What a mode sees of the tick while it writes its levels.
@@ -104,7 +107,9 @@ class WholeBodyCore {
   Contacts contacts_;
   model::VectorQ posture_;  // joint posture of the regularisation: the one at reset()
   qp::Task dynamics_, swing_, friction_, torque_;  // parts of the physics level
-  std::vector<qp::Task> levels_;                   // shapes fixed at construction
+  qp::Task joint_limits_, self_collision_;         // parts of the joint-limit level
+  SelfCollisionParams self_collision_params_;
+  std::vector<qp::Task> levels_;  // shapes fixed at construction
   int mode_levels_ = 0;
   qp::HqpSolver solver_;
   VectorY y_ = VectorY::Zero();  // last good solution
