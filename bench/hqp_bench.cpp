@@ -25,12 +25,21 @@
 // is no help: the worst case for the active-set method. *_Cold: the control loop without warm
 // start.
 //
-// Counters: median_us and p99_us per full solve (each solve timed individually), max_us, lN_us the
+// BM_Hqp_RecordedInfeasible/<tick>: the robot's recorded ticks (tests/qp/data/*.hqp; 0 = reach
+// ground, where the limits level needs slacks; 1 = wrist singularity, where the lower levels
+// conflict with the limits), replayed as a control loop: kRecordedTicks consecutive ticks whose b
+// and f move smoothly about the recorded values (each entry by a sine of 1% of its size plus 1e-3,
+// 0.5-2 Hz, random phase; the ticks stay infeasible), warm-started. *_Cold: the same ticks, cold.
+//
+// Counters: median_us and p99_us per full solve (each solve timed individually), max_us;
+// cpu_median_us, cpu_p99_us, cpu_max_us the same in the thread's CPU time (on a loaded machine the
+// wall-clock tail is mostly time spent descheduled, which CPU time leaves out); lN_us the
 // median time of level N, lN_iter its mean active-set iterations, active_rows, slack_qp the
 // fraction of level solves that needed the slack QP, failures (solves not Solved).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <numbers>
 #include <random>
 #include <string>
@@ -39,6 +48,7 @@
 #include <benchmark/benchmark.h>
 
 #include "quadarm/qp/hqp.h"
+#include "quadarm/qp/hqp_problem_file.h"
 #include "random_problems.h"
 
 namespace {
@@ -63,8 +73,13 @@ constexpr double kTick_s = 0.002;       // controller period (500 Hz)
 constexpr int kTicks = 1000;            // 2 s trajectory, periodic
 constexpr double kBaseFreq_Hz = 0.5;    // every frequency is a multiple: the trajectory is periodic
 constexpr int kIndependent = 64;
-constexpr int kTightTorques = 3;  // torque limits near y*
-constexpr int kTightJoints = 6;   // joint-acceleration limits near y*
+constexpr int kTightTorques = 3;         // torque limits near y*
+constexpr int kTightJoints = 6;          // joint-acceleration limits near y*
+constexpr int kRecordedTicks = 500;      // 1 s of control ticks around a recorded one
+constexpr double kRecordedWave = 0.01;   // relative amplitude of the data's motion
+constexpr double kRecordedFloor = 1e-3;  // absolute part of the amplitude (entries near 0)
+const char* const kRecordedFiles[] = {"reach_ground_limits_maxiter.hqp",
+                                      "reach_far_wrist_singularity.hqp"};
 
 // The qp tests' random source: the same generator and fill order, so the same problems.
 using quadarm::qp::test::Rng;
@@ -241,6 +256,41 @@ std::vector<std::vector<Task>> independent(bool loco) {
   return problems;
 }
 
+// Moves every entry of v by a smooth wave about its recorded value.
+void perturb(Rng& rng, double t, const VectorXd& recorded, VectorXd& v) {
+  for (int i = 0; i < v.size(); ++i) {
+    const double amplitude = kRecordedWave * std::abs(recorded(i)) + kRecordedFloor;
+    const Wave wave{amplitude, kBaseFreq_Hz * std::floor(rng.uniform(1.0, 5.0)),
+                    rng.uniform(0.0, 6.3)};
+    v(i) = recorded(i) + wave.at(t);
+  }
+}
+
+// kRecordedTicks ticks around a recorded one; the waves' frequencies and phases are drawn once
+// (the same seed for every tick), so consecutive ticks differ smoothly.
+std::vector<std::vector<Task>> recordedLoop(int which) {
+  const quadarm::qp::HqpProblem recorded = quadarm::qp::readHqpProblemFile(
+      std::string(QUADARM_QP_TEST_DATA_DIR) + "/" + kRecordedFiles[which]);
+  std::vector<std::vector<Task>> ticks;
+  for (int k = 0; k < kRecordedTicks; ++k) {
+    Rng rng(3000u + static_cast<unsigned>(which));
+    std::vector<Task> levels = recorded.levels;
+    for (std::size_t p = 0; p < levels.size(); ++p) {
+      perturb(rng, k * kTick_s, recorded.levels[p].b, levels[p].b);
+      perturb(rng, k * kTick_s, recorded.levels[p].f, levels[p].f);
+    }
+    ticks.push_back(std::move(levels));
+  }
+  return ticks;
+}
+
+// CPU time of the calling thread, in microseconds.
+double threadCpu_us() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e6 * static_cast<double>(ts.tv_sec) + 1e-3 * static_cast<double>(ts.tv_nsec);
+}
+
 double quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
   const std::size_t k = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5);
@@ -257,22 +307,26 @@ void runHqp(benchmark::State& state, const std::vector<std::vector<Task>>& probl
   solver.settings().warm_start = warm;
   for (const auto& p : problems) solver.solve(p);  // caches and warm-start state
 
-  std::vector<double> times;
+  std::vector<double> times, cpu_times;
   std::vector<std::vector<double>> level_times(num_levels);
   std::vector<double> level_iters(num_levels, 0.0);
   times.reserve(1 << 20);
+  cpu_times.reserve(1 << 20);
   for (auto& lt : level_times) lt.reserve(1 << 20);
   double active_rows = 0.0, slack_qp = 0.0;
   int failures = 0;
   std::size_t i = 0;
   for (auto _ : state) {
     const auto& p = problems[i % problems.size()];
+    const double cpu_start_us = threadCpu_us();
     const auto start = std::chrono::steady_clock::now();
     const QpStatus st = solver.solve(p);
     const auto stop = std::chrono::steady_clock::now();
+    const double cpu_stop_us = threadCpu_us();
     benchmark::DoNotOptimize(solver.solution().data());
     state.PauseTiming();
     times.push_back(std::chrono::duration<double, std::micro>(stop - start).count());
+    cpu_times.push_back(cpu_stop_us - cpu_start_us);
     failures += st != QpStatus::Solved;
     for (int l = 0; l < num_levels; ++l) {
       const auto& dg = solver.diagnostics()[l];
@@ -288,6 +342,9 @@ void runHqp(benchmark::State& state, const std::vector<std::vector<Task>>& probl
   state.counters["median_us"] = quantile(times, 0.5);
   state.counters["p99_us"] = quantile(times, 0.99);
   state.counters["max_us"] = *std::max_element(times.begin(), times.end());
+  state.counters["cpu_median_us"] = quantile(cpu_times, 0.5);
+  state.counters["cpu_p99_us"] = quantile(cpu_times, 0.99);
+  state.counters["cpu_max_us"] = *std::max_element(cpu_times.begin(), cpu_times.end());
   for (int l = 0; l < num_levels; ++l) {
     const std::string level = std::to_string(l + 1);
     state.counters[std::string("l").append(level).append("_us")] = quantile(level_times[l], 0.5);
@@ -323,6 +380,15 @@ void BM_Hqp_Manipulation_Independent(benchmark::State& state) {
   runHqp(state, problems, true);
 }
 
+void BM_Hqp_RecordedInfeasible(benchmark::State& state) {
+  static const std::vector<std::vector<Task>> problems[] = {recordedLoop(0), recordedLoop(1)};
+  runHqp(state, problems[state.range(0)], true);
+}
+void BM_Hqp_RecordedInfeasible_Cold(benchmark::State& state) {
+  static const std::vector<std::vector<Task>> problems[] = {recordedLoop(0), recordedLoop(1)};
+  runHqp(state, problems[state.range(0)], false);
+}
+
 }  // namespace
 
 BENCHMARK(BM_Hqp_LocoManipulation)->Unit(benchmark::kMicrosecond);
@@ -331,5 +397,8 @@ BENCHMARK(BM_Hqp_LocoManipulation_Cold)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Hqp_LocoManipulation_Unreachable)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Hqp_LocoManipulation_Independent)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Hqp_Manipulation_Independent)->Unit(benchmark::kMicrosecond);
+
+BENCHMARK(BM_Hqp_RecordedInfeasible)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Hqp_RecordedInfeasible_Cold)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();

@@ -39,4 +39,5 @@ add_executable(hqp_bench ${PROJECT_SOURCE_DIR}/bench/hqp_bench.cpp
                          ${PROJECT_SOURCE_DIR}/tests/qp/random_problems.cpp)
 target_include_directories(hqp_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/qp)
 target_link_libraries(hqp_bench PRIVATE quadarm_qp benchmark::benchmark)
+target_compile_definitions(hqp_bench PRIVATE QUADARM_QP_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/qp/data")
 set_target_properties(hqp_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
