@@ -1,9 +1,12 @@
-// hqp_solve FILE: reads an HQP problem file (docs/hqp.md), solves it with HqpSolver and prints the
-// solution and, per level, the status, equality residual, slack norm, rank and iterations.
-// Exit code: 0 when every level is Solved, 1 when the solve is not, 2 on a usage or file error.
+// hqp_solve [--cold] [--budget N] FILE: reads an HQP problem file (docs/hqp.md), solves it with
+// HqpSolver and prints the solution and, per level, the status, equality residual, slack norm, rank
+// and iterations. Exit code: 0 when every level is Solved, 1 when the solve is not, 2 on a usage or
+// file error.
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -13,10 +16,12 @@
 namespace {
 
 constexpr const char* kUsage =
-    "usage: hqp_solve [--cold] FILE\n"
+    "usage: hqp_solve [--cold] [--budget N] FILE\n"
     "  Solves the hierarchical QP in FILE (format: docs/hqp.md) and prints the solution y,\n"
     "  then one line per level: status, |A y - b|, |max(0, D y - f)|, rank, active rows,\n"
-    "  iterations, time. --cold: no warm start (it makes no difference on a single solve).\n";
+    "  iterations, time. --cold: no warm start (it makes no difference on a single solve).\n"
+    "  --budget N: at most N active-set iterations in all (HqpSettings::iteration_budget, as in\n"
+    "  the controller); without it the solve is not budgeted.\n";
 
 }  // namespace
 
@@ -24,9 +29,19 @@ int main(int argc, char** argv) {
   using namespace quadarm::qp;
   std::string path;
   bool cold = false;
+  int budget = std::numeric_limits<int>::max();
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--cold") == 0) {
       cold = true;
+    } else if (std::strcmp(argv[i], "--budget") == 0 && i + 1 < argc) {
+      char* end = nullptr;
+      const long value = std::strtol(argv[++i], &end, 10);
+      if (*end != '\0' || value < 0 || value > std::numeric_limits<int>::max()) {
+        std::fprintf(stderr, "hqp_solve: --budget expects an iteration count >= 0, got '%s'\n",
+                     argv[i]);
+        return 2;
+      }
+      budget = static_cast<int>(value);
     } else if (std::strcmp(argv[i], "-h") == 0 || std::strcmp(argv[i], "--help") == 0) {
       std::fputs(kUsage, stdout);
       return 0;
@@ -59,6 +74,7 @@ int main(int argc, char** argv) {
   HqpSolver solver;
   solver.setup(problem.num_vars, shapes);
   solver.settings().warm_start = !cold;
+  solver.settings().iteration_budget = budget;
   const HqpStatus status = solver.solve(problem.levels);
 
   std::printf("status %s\n", toString(status));

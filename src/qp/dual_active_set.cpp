@@ -268,7 +268,14 @@ QpStatus DualActiveSet::solve(const Eigen::Ref<const Eigen::MatrixXd>& J,
     double u_plus = 0.0;  // multiplier accumulated by the entering row p
     bool fresh = false;   // viol_ was just recomputed from scratch
     while (true) {
-      if (iterations_ >= settings_.max_iterations) return QpStatus::MaxIterations;
+      if (iterations_ >= settings_.max_iterations) {
+        // The rows active so far: a caller that continues later (the next control tick) warm
+        // starts from them instead of from nothing.
+        for (int j = 0; j < k_; ++j) {
+          if (active_(j) >= 0) active_out_(active_out_size_++) = active_(j);
+        }
+        return QpStatus::MaxIterations;
+      }
       ++iterations_;
       row_.head(nl_) = C.row(p).transpose();
       d_.head(q_).noalias() = Jq().transpose() * row_.head(nl_);

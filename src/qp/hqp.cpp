@@ -13,6 +13,12 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// Rows given a slack variable per round of a slack QP: the most violated ones. Few keep the QP
+// small (rows violated at the start are often met once the first ones have moved the point);
+// too few cost rounds, each a factorisation of the round's QP. Measured on the recorded ticks.
+constexpr int kSlackRowsPerRound = 8;
+constexpr double kTiny = 1e-300;  // guards a division by a zero row norm
+
 double microsecondsSince(Clock::time_point start) {
   return std::chrono::duration<double, std::micro>(Clock::now() - start).count();
 }
@@ -75,6 +81,18 @@ void HqpSolver::setup(int num_vars, const std::vector<LevelShape>& shapes) {
   sq_g_.setZero(nx);
   sq_d_.setZero(total_ineq_);
   sq_scale_.setZero(total_ineq_);
+  sq_norms_.setZero(total_ineq_);
+  sq_cz_.setZero(total_ineq_, n_);
+  sq_hz_.setZero(n_, n_);
+  sq_dz_.setZero(total_ineq_);
+  sq_scale_all_.setZero(total_ineq_);
+  sq_gz_.setZero(n_);
+  sq_viol_.setZero(max_ineq);
+  slack_rows_.clear();
+  slack_rows_.reserve(max_ineq);
+  slack_pos_.setConstant(max_ineq, -1);
+  sq_warm_.clear();
+  sq_warm_.reserve(std::max(nx, total_ineq_));
   f_scale_.setZero(total_ineq_);
   sq_b_.setZero(0);
   warm_projection_.assign(levels, {});
@@ -143,10 +161,13 @@ QpStatus HqpSolver::solveHardQp(int p, const Eigen::Ref<const Eigen::VectorXd>& 
   // J = Z_{p+1} (orthonormal), so rows orthogonal to the freedom count as dependent (lift 1).
   const std::span<const int> warm =
       settings_.warm_start ? std::span<const int>(warm_projection_[p]) : std::span<const int>();
-  const QpStatus st =
+  const int cap = iterationCap();
+  projection_.settings().max_iterations = cap;
+  QpStatus st =
       projection_.solve(formBasis(p + 1), from, empty_a_, empty_b_, d_all_.topRows(rows),
                         f_fold_.head(rows), d_norms_.head(rows), f_scale_.head(rows), 1.0, warm);
   dg.iterations += projection_.iterations();
+  st = spend(st, projection_.iterations(), cap);
   if (st == QpStatus::Solved) {
     y_qp_ = projection_.y();
     dy = projection_.violations() + f_fold_.head(rows);
@@ -155,6 +176,18 @@ QpStatus HqpSolver::solveHardQp(int p, const Eigen::Ref<const Eigen::VectorXd>& 
   }
   dg.solve_time_us += microsecondsSince(start);
   return st;
+}
+
+int HqpSolver::iterationCap() const {
+  return std::min(settings_.qp.max_iterations, budget_left_);
+}
+
+QpStatus HqpSolver::spend(QpStatus status, int iterations, int cap) {
+  budget_left_ = std::max(0, budget_left_ - iterations);
+  if (status == QpStatus::MaxIterations && cap < settings_.qp.max_iterations && iterations >= cap) {
+    return QpStatus::BudgetExhausted;
+  }
+  return status;
 }
 
 QpStatus HqpSolver::solveSlackQp(int p, const Task& task,
@@ -167,69 +200,173 @@ QpStatus HqpSolver::solveSlackQp(int p, const Task& task,
   const int m = shapes_[p].eq_rows;
   const int l = shapes_[p].ineq_rows;
   const int nz = static_cast<int>(Z.cols());
-  const int nx = nz + l;
   const int hard_rows = ineq_offset_[p];
   const int rows = hard_rows + l;
-  // Variables [z (nz); w (l)], y = base + Z z. Objective |M z - r|^2 + |w|^2 with M = A Z
-  // (m x nz), r = b - A base: H = blockdiag(2 M^T M + delta I, 2 I), g = [-2 M^T r; 0]. The
-  // bounds w >= 0 are left out: they are implied at the optimum (w_i = max(0, D_i y - f_i)).
+  // Objective in z, y = base + Z z: |M z - r|^2 with M = A Z (m x nz), r = b - A base, so
+  // H_z = 2 M^T M + delta I, g_z = -2 M^T r; each slack variable adds w_i^2.
   auto r = residual_.head(m);
   r = task.b;
   r.noalias() -= task.A * base;
   auto M = sq_m_.topLeftCorner(m, nz);
   M.noalias() = task.A * Z;
-  auto H = sq_h_.topLeftCorner(nx, nx);
-  H.setZero();
-  H.topLeftCorner(nz, nz).noalias() = 2.0 * M.transpose() * M;
+  auto Hz = sq_hz_.topLeftCorner(nz, nz);
+  Hz.noalias() = 2.0 * M.transpose() * M;
   // Tikhonov term delta |z|^2 (METHOD.md: regularise lightly where Z^T A^T A Z is singular). The
   // proximal rounds alone are exact but crawl along directions of tiny curvature, which real
   // ticks have (limits-only levels); delta is relative to the curvature of the objective.
-  const double curvature = std::max(2.0, nz > 0 ? H.diagonal().head(nz).maxCoeff() : 0.0);
-  H.diagonal().head(nz).array() += settings_.slack_regularisation * curvature;
-  H.bottomRightCorner(l, l).diagonal().setConstant(2.0);
-  auto g = sq_g_.head(nx);
-  g.head(nz).noalias() = -2.0 * M.transpose() * r;
-  g.tail(l).setZero();
-  // Rows: inherited D_h Z z <= f_h - D_h base (hard), own D Z z - w <= f - D base.
-  auto C = sq_c_.topLeftCorner(rows, nx);
-  C.leftCols(nz).noalias() = d_all_.topRows(rows) * Z;
-  C.rightCols(l).setZero();
-  for (int i = 0; i < l; ++i) C(hard_rows + i, nz + i) = -1.0;
-  auto d = sq_d_.head(rows);
-  d.noalias() = d_all_.topRows(rows) * base;
-  d = f_fold_.head(rows) - d;
+  const double curvature = std::max(2.0, nz > 0 ? Hz.diagonal().maxCoeff() : 0.0);
+  Hz.diagonal().array() += settings_.slack_regularisation * curvature;
+  sq_gz_.head(nz).noalias() = -2.0 * M.transpose() * r;
+  // Every row of levels 0..p in z: D Z z <= f - D base (the higher levels' hard, own ones with
+  // their slack when in S).
+  auto Cz = sq_cz_.topLeftCorner(rows, nz);
+  Cz.noalias() = d_all_.topRows(rows) * Z;
+  auto dz = sq_dz_.head(rows);
+  dz.noalias() = d_all_.topRows(rows) * base;
+  dz = f_fold_.head(rows) - dz;
   // A row whose normal is orthogonal to range(Z) (up to round-off) cannot be moved by z: its
   // z-part is round-off, zero it so it is not mistaken for a direction. If it is violated at the
   // base point, no z can fix it: the QP is infeasible (the base of an unverified level).
   const double dep_tol = settings_.qp.dependence_tolerance;
   const double base_norm = base.norm();
   for (int i = 0; i < hard_rows; ++i) {
-    if (C.row(i).head(nz).norm() > dep_tol * d_norms_(i)) continue;
-    C.row(i).head(nz).setZero();
+    if (Cz.row(i).norm() > dep_tol * d_norms_(i)) continue;
+    Cz.row(i).setZero();
     const double tol =
         settings_.qp.feasibility_tolerance * (std::abs(f_fold_(i)) + d_norms_(i) * base_norm);
-    if (d(i) < -tol) {
+    if (dz(i) < -tol) {
       dg.solve_time_us += microsecondsSince(start);
       return QpStatus::Infeasible;
     }
-    d(i) = std::max(d(i), 0.0);
+    dz(i) = std::max(dz(i), 0.0);
   }
+  // Tolerances on the scale of the rows and bounds the reduced ones were computed from.
+  auto scale_all = sq_scale_all_.head(rows);
+  scale_all = f_fold_.head(rows).cwiseAbs() + base_norm * d_norms_.head(rows);
+
+  // The slack set S starts from the own rows that needed a slack last time; the warm start of the
+  // first round maps last time's active rows to this QP's row indices (own rows outside S are
+  // not in it).
+  slack_rows_.clear();
+  slack_pos_.head(l).setConstant(-1);
   const std::span<const int> warm =
       settings_.warm_start ? std::span<const int>(warm_slack_[p]) : std::span<const int>();
-  // Tolerances on the scale of the rows and bounds the reduced ones were computed from.
-  auto bound_scale = sq_scale_.head(rows);
-  bound_scale = f_fold_.head(rows).cwiseAbs() + base_norm * d_norms_.head(rows);
-  slack_qp_.settings() = settings_.qp;
-  const QpStatus st = slack_qp_.solve(H, g, sq_a_.topLeftCorner(0, nx), sq_b_.head(0), C, d, warm,
-                                      QpRowScales{d_norms_.head(rows), bound_scale});
-  dg.iterations += slack_qp_.iterations();
+  const auto addSlackRow = [&](int i) {
+    slack_pos_(i) = static_cast<int>(slack_rows_.size());
+    slack_rows_.push_back(i);
+  };
+  for (const int id : warm) {
+    const int i = id - hard_rows;
+    if (i >= 0 && i < l && slack_pos_(i) < 0) addSlackRow(i);
+  }
+  sq_warm_.clear();
+  for (const int id : warm) {
+    if (id < hard_rows) {
+      sq_warm_.push_back(id);
+    } else if (id < rows) {
+      sq_warm_.push_back(hard_rows + slack_pos_(id - hard_rows));
+    }
+  }
+  // Rounds: solve with slacks on S only, the other own rows left out (a relaxation); if none of
+  // them is violated at its optimum, that point with w = 0 on them is optimal for the full slack
+  // problem. Otherwise the most violated rows (kSlackRowsPerRound of them) join S and the next
+  // round starts from this round's active set. S grows every round, so there are at most l + 1
+  // rounds, and every round after the first needs at least one iteration (a violated row must
+  // enter): the budget bounds them.
+  QpStatus st = QpStatus::Solved;
+  const double tol = settings_.qp.feasibility_tolerance;
+  while (true) {
+    st = solveSlackRound(p, nz);
+    if (st != QpStatus::Solved) break;
+    const auto x = slack_qp_.x();
+    const double x_norm = x.norm();
+    auto viol = sq_viol_.head(l);
+    viol.noalias() = Cz.bottomRows(l) * x.head(nz);
+    viol -= dz.tail(l);
+    // Violations scaled by the row norms (as the dual method prices them); rows in S and rows
+    // within tolerance do not count.
+    for (int i = 0; i < l; ++i) {
+      const int row = hard_rows + i;
+      const bool violated =
+          slack_pos_(i) < 0 && viol(i) > tol * (scale_all(row) + d_norms_(row) * x_norm);
+      viol(i) = violated ? viol(i) / std::max(d_norms_(row), kTiny) : 0.0;
+    }
+    int added = 0;
+    for (; added < kSlackRowsPerRound; ++added) {
+      int worst = -1;
+      double worst_score = 0.0;
+      for (int i = 0; i < l; ++i) {
+        if (viol(i) > worst_score) {
+          worst_score = viol(i);
+          worst = i;
+        }
+      }
+      if (worst < 0) break;
+      addSlackRow(worst);
+      viol(worst) = 0.0;
+    }
+    if (added == 0) break;
+    const auto active = slack_qp_.activeSet();
+    sq_warm_.assign(active.begin(), active.end());
+  }
+  dg.slack_rows = static_cast<int>(slack_rows_.size());
+  if (st == QpStatus::Solved || st == QpStatus::BudgetExhausted) {
+    // Also where the budget stopped the QP: the next solve continues from there rather than from
+    // nothing, so a run of infeasible ticks converges over a few ticks even when one tick's
+    // budget is too small. Capacity was reserved in setup(): no reallocation.
+    warm_slack_[p].clear();
+    for (const int c : slack_qp_.activeSet()) {
+      warm_slack_[p].push_back(c < hard_rows ? c : hard_rows + slack_rows_[c - hard_rows]);
+    }
+  }
   if (st == QpStatus::Solved) {
-    storeActiveSet(slack_qp_.activeSet(), warm_slack_[p]);
     y_qp_ = base;
     y_qp_.noalias() += Z * slack_qp_.x().head(nz);
   }
   dg.solve_time_us += microsecondsSince(start);
   return st;
+}
+
+QpStatus HqpSolver::solveSlackRound(int p, int nz) {
+  const int hard_rows = ineq_offset_[p];
+  const int s = static_cast<int>(slack_rows_.size());
+  const int nx = nz + s;
+  const int rows = hard_rows + s;
+  // Variables [z (nz); w_S (s)]: H = blockdiag(H_z, 2 I), g = [g_z; 0]. The bounds w >= 0 are left
+  // out: they are implied at the optimum (w_i = max(0, D_i y - f_i)).
+  auto H = sq_h_.topLeftCorner(nx, nx);
+  H.setZero();
+  H.topLeftCorner(nz, nz) = sq_hz_.topLeftCorner(nz, nz);
+  H.diagonal().tail(s).setConstant(2.0);
+  auto g = sq_g_.head(nx);
+  g.head(nz) = sq_gz_.head(nz);
+  g.tail(s).setZero();
+  // Rows: the higher levels' D_h Z z <= f_h - D_h base, then D_i Z z - w_i <= f_i - D_i base for
+  // i in S.
+  auto C = sq_c_.topLeftCorner(rows, nx);
+  C.setZero();
+  C.topLeftCorner(hard_rows, nz) = sq_cz_.topLeftCorner(hard_rows, nz);
+  auto d = sq_d_.head(rows);
+  auto norms = sq_norms_.head(rows);
+  auto scale = sq_scale_.head(rows);
+  d.head(hard_rows) = sq_dz_.head(hard_rows);
+  norms.head(hard_rows) = d_norms_.head(hard_rows);
+  scale.head(hard_rows) = sq_scale_all_.head(hard_rows);
+  for (int k = 0; k < s; ++k) {
+    const int row = hard_rows + slack_rows_[k];
+    C.row(hard_rows + k).head(nz) = sq_cz_.row(row).head(nz);
+    C(hard_rows + k, nz + k) = -1.0;
+    d(hard_rows + k) = sq_dz_(row);
+    norms(hard_rows + k) = d_norms_(row);
+    scale(hard_rows + k) = sq_scale_all_(row);
+  }
+  slack_qp_.settings() = settings_.qp;
+  const int cap = iterationCap();
+  slack_qp_.settings().max_iterations = cap;
+  const QpStatus st = slack_qp_.solve(H, g, sq_a_.topLeftCorner(0, nx), sq_b_.head(0), C, d,
+                                      sq_warm_, QpRowScales{norms, scale});
+  diagnostics_[p].iterations += slack_qp_.iterations();
+  return spend(st, slack_qp_.iterations(), cap);
 }
 
 void HqpSolver::chainPoint(int p, Eigen::Ref<Eigen::VectorXd> y) {
@@ -276,10 +413,10 @@ HqpStatus HqpSolver::solve(std::span<const Task> levels) {
   if (!isFinite(d_norms_)) return invalid();
   f_scale_ = f_fold_.cwiseAbs();
   w_star_.setZero();
-  projection_.settings().max_iterations = settings_.qp.max_iterations;
   projection_.settings().feasibility_tolerance = settings_.qp.feasibility_tolerance;
   projection_.settings().dependence_tolerance = settings_.qp.dependence_tolerance;
   status_ = QpStatus::Solved;
+  budget_left_ = std::max(0, settings_.iteration_budget);
 
   // 1. Null-space bases and least-squares factorisations: they depend on the A_p only.
   cascade_.begin(levels);
@@ -298,9 +435,9 @@ HqpStatus HqpSolver::solve(std::span<const Task> levels) {
 
   // 2. Least-squares chain from the last verified point, then one hard QP at the bottom. If it is
   // infeasible, some level's hard problem is. Feasibility is monotone (level j's hard problem
-  // contains every higher level's rows and lies in their least-squares sets), and level j's slack
-  // QP is feasible exactly when level j-1's hard problem is: so try the slack QPs from the bottom
-  // up; the first that solves gives the lowest level whose hard problem fails, and its optimum.
+  // contains every higher level's rows and lies in their least-squares sets): the first level
+  // from the top whose hard QP is infeasible is the one that needs slacks, and its slack QP is
+  // feasible because the level above it is. Solve it, fold its slacks, repeat below it.
   y_base_.setZero();
   known_rows_ = 0;
   int verified = 0;  // levels < verified are solved; y_base_ is optimal for them
@@ -329,29 +466,32 @@ HqpStatus HqpSolver::solve(std::span<const Task> levels) {
       y_base_ = y_qp_;
       break;
     }
-    int solved = -1;
+    int solved = last;  // the level whose QP is solved (or failed) in this round
     if (st == QpStatus::Infeasible) {
-      for (int j = last; j >= verified; --j) {
-        // The base point only has to lie in level j-1's least-squares set.
-        if (j == verified) {
-          st = solveSlackQp(j, levels[j], y_base_);
+      // Locate the first infeasible hard problem from the top: hard QPs are projections (identity
+      // Hessian over the null space), far cheaper than slack QPs, and the levels above the
+      // infeasible one are known feasible after it.
+      solved = verified;
+      for (; solved < last; ++solved) {
+        chainPoint(solved, y_ls_);
+        st = solveHardQp(solved, y_ls_);
+        if (st != QpStatus::Solved) break;
+      }
+      if (st == QpStatus::Infeasible || solved == last) {
+        // The base point only has to lie in the least-squares set of the level above.
+        if (solved == verified) {
+          st = solveSlackQp(solved, levels[solved], y_base_);
         } else {
-          chainPoint(j - 1, y_ls_);
-          st = solveSlackQp(j, levels[j], y_ls_);
-        }
-        if (st != QpStatus::Infeasible) {
-          solved = j;
-          break;
+          chainPoint(solved - 1, y_ls_);
+          st = solveSlackQp(solved, levels[solved], y_ls_);
         }
       }
-    } else {
-      solved = last;
     }
     if (st != QpStatus::Solved) {
-      // A QP failed (iteration cap, or numerically infeasible where it cannot be): return the
-      // last point that is optimal for the levels above it.
-      const int bad = std::max(solved, verified);
-      diagnostics_[bad].status = st;
+      // A QP failed (the iteration budget or cap, or numerically infeasible where it cannot be):
+      // return y_base_, the last point optimal for the levels above `verified`. Whichever QP
+      // failed, no level from `verified` on is solved at that point.
+      for (int p = verified; p < num_levels; ++p) diagnostics_[p].status = st;
       status_ = st;
       known_rows_ = 0;
       break;

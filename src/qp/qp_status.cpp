@@ -12,6 +12,8 @@ const char* toString(QpStatus status) {
       return "MaxIterations";
     case QpStatus::InvalidInput:
       return "InvalidInput";
+    case QpStatus::BudgetExhausted:
+      return "BudgetExhausted";
   }
   return "Unknown";
 }

@@ -203,6 +203,7 @@ TEST(DenseQp, RejectsInvalidInput) {
   EXPECT_STREQ(toString(QpStatus::Solved), "Solved");
   EXPECT_STREQ(toString(QpStatus::Infeasible), "Infeasible");
   EXPECT_STREQ(toString(QpStatus::MaxIterations), "MaxIterations");
+  EXPECT_STREQ(toString(QpStatus::BudgetExhausted), "BudgetExhausted");
 }
 
 TEST(DenseQp, StopsAtTheIterationCap) {

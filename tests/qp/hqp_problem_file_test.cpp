@@ -148,6 +148,7 @@ TEST(HqpSolveTool, SolvesAWrittenFileLikeTheLibrary) {
 
   HqpSolver solver;
   solver.setup(36, test::shapesOf(p.levels));
+  solver.settings().iteration_budget = std::numeric_limits<int>::max();  // hqp_solve's default
   ASSERT_EQ(solver.solve(p.levels), QpStatus::Solved);
 
   const std::string command = std::string(QUADARM_HQP_SOLVE) + " " + path.string() + " 2>&1";

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -21,6 +22,10 @@ namespace {
 using test::HierarchyOptions;
 using test::Rng;
 
+// These tests check the cascade's exactness on problems of every size, many of them cold and
+// infeasible at several levels: they lift the iteration budget (hqp_budget_test.cpp tests it).
+constexpr int kNoBudget = std::numeric_limits<int>::max();
+
 struct Solved {
   HqpStatus status;
   Eigen::VectorXd y;
@@ -31,6 +36,7 @@ struct Solved {
 Solved solveFresh(const std::vector<Task>& levels, int n) {
   HqpSolver s;
   s.setup(n, test::shapesOf(levels));
+  s.settings().iteration_budget = kNoBudget;
   Solved out;
   out.status = s.solve(levels);
   out.y = s.solution();
@@ -84,6 +90,7 @@ TEST(Hqp, SingleLevelWithoutInequalitiesIsLeastSquares) {
   t.f.setZero(0);
   HqpSolver s;
   s.setup(7, {shapeOf(t)});
+  s.settings().iteration_budget = kNoBudget;
   ASSERT_EQ(s.solve(std::vector<Task>{t}), QpStatus::Solved);
   // Minimum-norm solution of an underdetermined system.
   const Eigen::VectorXd y = t.A.transpose() * (t.A * t.A.transpose()).ldlt().solve(t.b);
@@ -103,6 +110,7 @@ TEST(Hqp, InfeasibleInequalitiesGetTheSmallestSlacks) {
   t.f << -1, -1;
   HqpSolver s;
   s.setup(1, {shapeOf(t)});
+  s.settings().iteration_budget = kNoBudget;
   ASSERT_EQ(s.solve(std::vector<Task>{t}), QpStatus::Solved);
   EXPECT_NEAR(s.solution()(0), 0.0, 1e-12);
   EXPECT_NEAR(s.diagnostics()[0].slack_norm, std::sqrt(2.0), 1e-12);
@@ -229,10 +237,12 @@ TEST(Hqp, WarmAndColdStartsGiveTheSameSolution) {
     }
     HqpSolver warm;
     warm.setup(n, test::shapesOf(levels));
+    warm.settings().iteration_budget = kNoBudget;
     ASSERT_EQ(warm.solve(perturbed), QpStatus::Solved);
     ASSERT_EQ(warm.solve(levels), QpStatus::Solved);
     HqpSolver cold;
     cold.setup(n, test::shapesOf(levels));
+    cold.settings().iteration_budget = kNoBudget;
     cold.settings().warm_start = false;
     ASSERT_EQ(cold.solve(levels), QpStatus::Solved);
     SCOPED_TRACE("hierarchy " + std::to_string(k));
@@ -250,6 +260,7 @@ TEST(Hqp, RobotShapedStackSolvesAndAllocatesNothing) {
   const std::vector<Task> unreachable = test::robotShapedHierarchy(rng, false);
   HqpSolver s;
   s.setup(36, test::shapesOf(reachable));
+  s.settings().iteration_budget = kNoBudget;
   ASSERT_EQ(s.solve(reachable), QpStatus::Solved);
   ASSERT_EQ(s.solve(unreachable), QpStatus::Solved);
   const std::size_t eigen_before = test::forbiddenEigenAllocations();
@@ -285,6 +296,7 @@ TEST(Hqp, RandomHierarchiesAllocateNothingAfterTheFirstSolve) {
     for (Task& t : other) t.b *= -1.0;
     HqpSolver s;
     s.setup(opt.n, test::shapesOf(levels));
+    s.settings().iteration_budget = kNoBudget;
     const std::size_t eigen_before = test::forbiddenEigenAllocations();
     Eigen::internal::set_is_malloc_allowed(false);
     std::size_t allocations = 0;
@@ -318,6 +330,7 @@ TEST(Hqp, StopsWhenNoFreedomIsLeft) {
   const std::vector<Task> levels = {full, lower};
   HqpSolver s;
   s.setup(5, test::shapesOf(levels));
+  s.settings().iteration_budget = kNoBudget;
   ASSERT_EQ(s.solve(levels), QpStatus::Solved);
   const Eigen::VectorXd y = full.A.lu().solve(full.b);
   EXPECT_LE((s.solution() - y).norm(), 1e-12 * (1.0 + y.norm()));
@@ -333,6 +346,7 @@ TEST(Hqp, ZeroRowsSwitchTasksOffWithoutChangingTheShape) {
   std::vector<Task> levels = test::robotShapedHierarchy(rng, true);
   HqpSolver s;
   s.setup(36, test::shapesOf(levels));
+  s.settings().iteration_budget = kNoBudget;
   ASSERT_EQ(s.solve(levels), QpStatus::Solved);
   EXPECT_EQ(s.diagnostics()[1].rank, 6);
   levels[1].A.setZero();
@@ -350,6 +364,7 @@ TEST(Hqp, RejectsInputThatDoesNotMatchTheShapes) {
   std::vector<Task> levels = test::randomHierarchy(rng, opt);
   HqpSolver s;
   s.setup(6, test::shapesOf(levels));
+  s.settings().iteration_budget = kNoBudget;
   ASSERT_EQ(s.solve(levels), QpStatus::Solved);
   std::vector<Task> fewer(levels.begin(), levels.begin() + 1);
   EXPECT_EQ(s.solve(fewer), QpStatus::InvalidInput);

@@ -10,6 +10,7 @@
 //    about 1.28 and hit MaxIterations.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <string>
 
 #include "quadarm/qp/dense_qp.h"
@@ -54,6 +55,9 @@ void expectLevel2AtItsMinimalSlack(const std::string& file) {
   for (const Task& t : p.levels) shapes.push_back(shapeOf(t));
   HqpSolver hqp;
   hqp.setup(p.num_vars, shapes);
+  // Cold, these ticks need more than the default budget (hqp_budget_test.cpp): this test is
+  // about the answer, so it lifts the budget.
+  hqp.settings().iteration_budget = std::numeric_limits<int>::max();
   ASSERT_EQ(hqp.solve(p.levels), QpStatus::Solved) << file;
   const Eigen::VectorXd& y = hqp.solution();
   EXPECT_LT((p.levels[0].A * y - p.levels[0].b).norm(), 1e-8) << file;

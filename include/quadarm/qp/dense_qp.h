@@ -87,7 +87,8 @@ class DenseQpSolver {
   Eigen::Ref<const Eigen::VectorXd> x() const { return x_.head(n_); }
   Eigen::Ref<const Eigen::VectorXd> eqMultipliers() const { return core_.eqMultipliers(); }
   Eigen::Ref<const Eigen::VectorXd> ineqMultipliers() const { return core_.ineqMultipliers(); }
-  // Indices of the active inequality rows at the solution (pass to solve() to warm start).
+  // Indices of the active inequality rows at the solution, or where the iteration cap stopped
+  // the solve (MaxIterations): pass to solve() to warm start.
   std::span<const int> activeSet() const { return core_.activeSet(); }
   int iterations() const { return iterations_; }           // active-set changes, all rounds
   int proximalRounds() const { return proximal_rounds_; }  // 0 when H was factorised as is

@@ -64,7 +64,8 @@ class DualActiveSet {
   // Multipliers in the sign convention  H x + g + A^T mu + C^T lambda = 0, lambda >= 0.
   Eigen::Ref<const Eigen::VectorXd> eqMultipliers() const { return mu_.head(me_); }
   Eigen::Ref<const Eigen::VectorXd> ineqMultipliers() const { return lambda_.head(mi_); }
-  // Active inequality rows, in the order they entered.
+  // Active inequality rows, in the order they entered: at the solution (Solved), or where the
+  // iteration cap stopped the method (MaxIterations), a warm start for a later solve.
   std::span<const int> activeSet() const;
   int iterations() const { return iterations_; }
 

@@ -18,9 +18,16 @@
 // (they depend on the bases Z only, not on which feasible point a level picks) and solves a single
 // projection QP (identity Hessian, dual active-set method) at the last level with freedom: if it is
 // feasible, every level's hard problem is, and its point is the answer. Otherwise it finds the
-// first level whose hard problem is infeasible, solves that level's slack QP (DenseQpSolver over
-// [z; w]), folds its slacks, and repeats from the next level. The returned point is the one of the
-// lowest level's optimal set closest to where the least-squares steps lead (docs/hqp.md).
+// first level whose hard problem is infeasible (hard QPs from the top down), solves that level's
+// slack QP (DenseQpSolver over [z; w_S], with slack variables only for the set S of the level's
+// rows that need one, grown until no other row is violated), folds its slacks, and repeats from
+// the next level. The returned point is the one of the lowest level's optimal set closest to where
+// the least-squares steps lead (docs/hqp.md).
+//
+// The work of one solve() is bounded by HqpSettings::iteration_budget active-set iterations, a
+// deterministic budget (not a clock): when it runs out, solve() returns BudgetExhausted, the level
+// being solved and every level below it report BudgetExhausted, and solution() is the last point
+// optimal for the levels above that level (finite; y = 0 when it was the first level).
 // Levels without freedom left (Z has no columns) are not solved; their diagnostics are evaluated.
 //
 // The shape of every level is fixed at setup(); after it, solve() allocates nothing.
@@ -50,6 +57,12 @@ struct HqpSettings {
   // it changes the optimal values by about delta |z|^2, and bounds the solution where the
   // objective is flat along some direction.
   double slack_regularisation = 1e-10;
+  // Active-set iterations of all the QPs of one solve() together (hard, locating and slack QPs,
+  // proximal rounds included; qp.max_iterations still caps each QP). Counted, not timed, so a
+  // run is reproducible. When it runs out, solve() returns BudgetExhausted (see the class
+  // comment). 200 leaves about twice the iterations the robot's recorded infeasible ticks need
+  // cold, and bounds the worst tick to well under 1 ms (docs/hqp.md gives the figures).
+  int iteration_budget = 150;
   QpSettings qp;  // tolerances and caps of every level's QP
 };
 
@@ -61,6 +74,7 @@ struct LevelDiagnostics {
   int rank = 0;                   // rank of A Z: dimensions this level fixed
   int active_inequalities = 0;    // own rows at their (folded) bound at the returned solution
   int iterations = 0;             // active-set changes of the QPs solved for this level
+  int slack_rows = 0;             // rows given a slack variable in the slack QP (0 if none)
   double solve_time_us = 0.0;     // wall time spent on this level (factorisation, steps, QPs)
   bool used_slack_qp = false;     // the hard problem was infeasible; the slack QP was solved
 };
@@ -101,8 +115,17 @@ class HqpSolver {
   // Is level p's problem with every inequality hard feasible? Projects `from` (a point of level p's
   // least-squares set) onto the rows of levels 0..p within from + range(Z_{p+1}); result in y_qp_.
   QpStatus solveHardQp(int p, const Eigen::Ref<const Eigen::VectorXd>& from);
-  // Level p's slack QP over [z; w] from the point `base` (optimal for levels < p). Result in y_qp_.
+  // Level p's slack QP over [z; w_S] from the point `base` (optimal for levels < p): slack
+  // variables only for the rows in S (from the warm start, then every row found violated), grown
+  // until no other row of the level is violated. Result in y_qp_.
   QpStatus solveSlackQp(int p, const Task& task, const Eigen::Ref<const Eigen::VectorXd>& base);
+  // Builds the slack QP of the current slack set from the reduced rows (sq_cz_, sq_dz_) and the
+  // reduced objective (sq_hz_, sq_gz_) and solves it from the compact warm start sq_warm_.
+  QpStatus solveSlackRound(int p, int nz);
+  // The per-QP iteration cap left by the budget, and the book-keeping after a QP: a QP stopped
+  // by a cap that was the budget's reports BudgetExhausted rather than MaxIterations.
+  int iterationCap() const;
+  QpStatus spend(QpStatus status, int iterations, int cap);
   // The least-squares point of level p: y_base_ + Q coords_ (steps of the levels up to p).
   void chainPoint(int p, Eigen::Ref<Eigen::VectorXd> y);
   // f <- max(f, D y) for the rows of levels 0..p; the excess on level p's rows is its w*.
@@ -133,11 +156,22 @@ class HqpSolver {
   Eigen::MatrixXd empty_a_;  // 0 x n
   Eigen::VectorXd empty_b_;  // 0
 
+  int budget_left_ = 0;  // iterations left of settings_.iteration_budget in this solve()
+
   // Slack QP data, sized for the largest level: nx = n + max l_p variables.
   Eigen::MatrixXd sq_h_, sq_c_, sq_a_, sq_m_;
-  Eigen::VectorXd sq_g_, sq_d_, sq_b_, sq_scale_;
+  Eigen::VectorXd sq_g_, sq_d_, sq_b_, sq_scale_, sq_norms_;
+  // The level's rows in z (all of them, sum(l_p) x n: D Z, bounds f - D base, tolerance scales)
+  // and its objective in z (H_z n x n, g_z n): the compact QP of each round is gathered from them.
+  Eigen::MatrixXd sq_cz_, sq_hz_;
+  Eigen::VectorXd sq_dz_, sq_scale_all_, sq_gz_, sq_viol_;
+  std::vector<int> slack_rows_;  // S: own rows (0..l-1) with a slack variable, in entry order
+  Eigen::VectorXi slack_pos_;    // max l_p: position of an own row in S, or -1
+  std::vector<int> sq_warm_;     // the warm start of a round, in the compact QP's row indices
 
   std::vector<std::vector<int>> warm_projection_;  // per level, capacity reserved
+  // Per level, the active rows of its last slack QP as stacked row indices (own rows among them
+  // are the ones that had a slack variable and needed it: the next S starts from them).
   std::vector<std::vector<int>> warm_slack_;
   std::vector<LevelDiagnostics> diagnostics_;
 };

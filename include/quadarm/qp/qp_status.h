@@ -9,9 +9,13 @@ enum class QpStatus {
   Infeasible,     // The constraints admit no point (detected by the dual method's unbounded dual).
   MaxIterations,  // The iteration cap was hit; the point is not optimal.
   InvalidInput,   // Wrong dimensions, non-finite data, an indefinite Hessian, or no setup().
+  // HqpSolver only: the solve's iteration budget (HqpSettings::iteration_budget) ran out before
+  // this level was solved. Deterministic (counted in active-set iterations, not in time).
+  BudgetExhausted,
 };
 
-// "Solved", "Infeasible", "MaxIterations" or "InvalidInput"; static storage, allocates nothing.
+// "Solved", "Infeasible", "MaxIterations", "InvalidInput" or "BudgetExhausted"; static storage,
+// allocates nothing.
 const char* toString(QpStatus status);
 
 }  // namespace quadarm::qp
