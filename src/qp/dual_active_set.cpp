@@ -40,6 +40,13 @@ void DualActiveSet::setup(int max_lift, int max_free, int max_eq, int max_ineq) 
   nl_ = q_ = me_ = mi_ = k_ = iterations_ = active_out_size_ = 0;
 }
 
+void DualActiveSet::exportActiveSet() {
+  active_out_size_ = 0;
+  for (int j = 0; j < k_; ++j) {
+    if (active_(j) >= 0) active_out_(active_out_size_++) = active_(j);
+  }
+}
+
 std::span<const int> DualActiveSet::activeSet() const {
   return {active_out_.data(), static_cast<std::size_t>(active_out_size_)};
 }
@@ -269,11 +276,7 @@ QpStatus DualActiveSet::solve(const Eigen::Ref<const Eigen::MatrixXd>& J,
     bool fresh = false;   // viol_ was just recomputed from scratch
     while (true) {
       if (iterations_ >= settings_.max_iterations) {
-        // The rows active so far: a caller that continues later (the next control tick) warm
-        // starts from them instead of from nothing.
-        for (int j = 0; j < k_; ++j) {
-          if (active_(j) >= 0) active_out_(active_out_size_++) = active_(j);
-        }
+        exportActiveSet();
         return QpStatus::MaxIterations;
       }
       ++iterations_;
@@ -301,7 +304,10 @@ QpStatus DualActiveSet::solve(const Eigen::Ref<const Eigen::MatrixXd>& J,
       if (t == kInf) {
         // Infeasible, unless the violation was round-off accumulated by the incremental updates
         // (after steps through large intermediate points): decide on fresh values.
-        if (fresh) return QpStatus::Infeasible;
+        if (fresh) {
+          exportActiveSet();
+          return QpStatus::Infeasible;
+        }
         refine(A, b, C, d);
         viol_.head(mi_).noalias() = C * y_.head(nl_);
         viol_.head(mi_) -= d;

@@ -172,8 +172,10 @@ QpStatus HqpSolver::solveHardQp(int p, const Eigen::Ref<const Eigen::VectorXd>& 
     y_qp_ = projection_.y();
     dy = projection_.violations() + f_fold_.head(rows);
     known_rows_ = rows;
-    storeActiveSet(projection_.activeSet(), warm_projection_[p]);
   }
+  // Where the rows proved infeasible (or the budget stopped the QP) the active set is kept too:
+  // on the next tick the same proof takes an iteration or two instead of a search.
+  storeActiveSet(projection_.activeSet(), warm_projection_[p]);
   dg.solve_time_us += microsecondsSince(start);
   return st;
 }

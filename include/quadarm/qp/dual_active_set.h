@@ -64,8 +64,9 @@ class DualActiveSet {
   // Multipliers in the sign convention  H x + g + A^T mu + C^T lambda = 0, lambda >= 0.
   Eigen::Ref<const Eigen::VectorXd> eqMultipliers() const { return mu_.head(me_); }
   Eigen::Ref<const Eigen::VectorXd> ineqMultipliers() const { return lambda_.head(mi_); }
-  // Active inequality rows, in the order they entered: at the solution (Solved), or where the
-  // iteration cap stopped the method (MaxIterations), a warm start for a later solve.
+  // Active inequality rows, in the order they entered: at the solution (Solved), where the
+  // iteration cap stopped the method (MaxIterations), or where the entering row proved the rows
+  // infeasible (Infeasible, from the main loop): a warm start for a later solve.
   std::span<const int> activeSet() const;
   int iterations() const { return iterations_; }
 
@@ -82,6 +83,8 @@ class DualActiveSet {
               const Eigen::Ref<const Eigen::VectorXd>& b,
               const Eigen::Ref<const Eigen::MatrixXd>& C,
               const Eigen::Ref<const Eigen::VectorXd>& d);
+  // Copies the active inequality rows to active_out_ (activeSet()).
+  void exportActiveSet();
   // u_A -= t r for the active rows, clipping inequality multipliers at zero.
   void stepMultipliers(double t);
   // Removes the active entry at position pos; restores R upper triangular with Givens rotations.

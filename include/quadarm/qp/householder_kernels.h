@@ -26,12 +26,18 @@ template <typename Essential, typename Block, typename Work>
 inline void reflectRight(const Eigen::MatrixBase<Essential>& essential, double tau, Block&& B,
                          Work&& work) {
   if (tau == 0.0) return;
-  // work = B v, then B -= tau work v^T, column by column.
+  // work = B v, then B -= tau work v^T, column by column. Columns where v is exactly zero are
+  // left alone (exactly what the arithmetic would do): in the slack QPs most of v is, the slack
+  // variables of rows that never entered the active set.
   work = B.col(0);
-  for (Eigen::Index j = 1; j < B.cols(); ++j) work += essential(j - 1) * B.col(j);
+  for (Eigen::Index j = 1; j < B.cols(); ++j) {
+    if (essential(j - 1) != 0.0) work += essential(j - 1) * B.col(j);
+  }
   work *= tau;
   B.col(0) -= work;
-  for (Eigen::Index j = 1; j < B.cols(); ++j) B.col(j) -= essential(j - 1) * work;
+  for (Eigen::Index j = 1; j < B.cols(); ++j) {
+    if (essential(j - 1) != 0.0) B.col(j) -= essential(j - 1) * work;
+  }
 }
 
 }  // namespace quadarm::qp
