@@ -33,8 +33,11 @@
 //
 // Counters: median_us and p99_us per full solve (each solve timed individually), max_us;
 // cpu_median_us, cpu_p99_us, cpu_max_us the same in the thread's CPU time (on a loaded machine the
-// wall-clock tail is mostly time spent descheduled, which CPU time leaves out); lN_us the
-// median time of level N, lN_iter its mean active-set iterations, active_rows, slack_qp the
+// wall-clock tail is mostly time spent descheduled, which CPU time leaves out); worst_tick_us the
+// slowest problem's fastest solve over the passes through the problem list (every pass does the
+// same work, warm starts included: the minimum over passes filters out the other processes, the
+// maximum over problems is the worst case of the solver; needs several passes, see passes); lN_us
+// the median time of level N, lN_iter its mean active-set iterations, active_rows, slack_qp the
 // fraction of level solves that needed the slack QP, failures (solves not Solved).
 #include <algorithm>
 #include <chrono>
@@ -345,6 +348,13 @@ void runHqp(benchmark::State& state, const std::vector<std::vector<Task>>& probl
   state.counters["cpu_median_us"] = quantile(cpu_times, 0.5);
   state.counters["cpu_p99_us"] = quantile(cpu_times, 0.99);
   state.counters["cpu_max_us"] = *std::max_element(cpu_times.begin(), cpu_times.end());
+  std::vector<double> fastest(std::min(times.size(), problems.size()), 1e300);
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    double& t = fastest[k % problems.size()];
+    t = std::min(t, times[k]);
+  }
+  state.counters["worst_tick_us"] = *std::max_element(fastest.begin(), fastest.end());
+  state.counters["passes"] = n / static_cast<double>(problems.size());
   for (int l = 0; l < num_levels; ++l) {
     const std::string level = std::to_string(l + 1);
     state.counters[std::string("l").append(level).append("_us")] = quantile(level_times[l], 0.5);

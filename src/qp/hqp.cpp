@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "quadarm/qp/finite.h"
 
@@ -102,10 +103,13 @@ void HqpSolver::setup(int num_vars, const std::vector<LevelShape>& shapes) {
     warm_slack_[p].reserve(nx);
   }
   diagnostics_.assign(levels, LevelDiagnostics{});
+  slack_last_.assign(levels, 0);
+  slack_now_.assign(levels, 0);
   status_ = QpStatus::InvalidInput;
 }
 
 void HqpSolver::resetWarmStart() {
+  std::fill(slack_last_.begin(), slack_last_.end(), 0);
   for (auto& w : warm_projection_) w.clear();
   for (auto& w : warm_slack_) w.clear();
 }
@@ -419,6 +423,7 @@ HqpStatus HqpSolver::solve(std::span<const Task> levels) {
   projection_.settings().dependence_tolerance = settings_.qp.dependence_tolerance;
   status_ = QpStatus::Solved;
   budget_left_ = std::max(0, settings_.iteration_budget);
+  std::fill(slack_now_.begin(), slack_now_.end(), 0);
 
   // 1. Null-space bases and least-squares factorisations: they depend on the A_p only.
   cascade_.begin(levels);
@@ -462,22 +467,45 @@ HqpStatus HqpSolver::solve(std::span<const Task> levels) {
       cascade_.leastSquaresCoefficients(p, r,
                                         coords_.segment(cascade_.offset(p), cascade_.rank(p)));
     }
-    chainPoint(last, y_ls_);
-    QpStatus st = solveHardQp(last, y_ls_);
-    if (st == QpStatus::Solved) {
-      y_base_ = y_qp_;
-      break;
+    // Levels in [verified, first) are known feasible. With a hint (the first level at or below
+    // `verified` that needed a slack QP in the previous solve, h), one hard QP at h - 1 checks the
+    // levels above it, and the bottom check is skipped; without one, the bottom hard QP comes
+    // first, as most ticks are feasible. Either way the level found is the first infeasible one,
+    // so the answer does not depend on the hint.
+    int first = verified;
+    bool bottom_checked = false;
+    int hint = -1;
+    for (int p = verified; p <= last && hint < 0 && settings_.warm_start; ++p) {
+      if (slack_last_[p]) hint = p;
     }
-    int solved = last;  // the level whose QP is solved (or failed) in this round
-    if (st == QpStatus::Infeasible) {
+    QpStatus st = QpStatus::Solved;
+    if (hint > verified) {
+      chainPoint(hint - 1, y_ls_);
+      st = solveHardQp(hint - 1, y_ls_);
+      if (st == QpStatus::Solved) first = hint;
+    } else if (hint < 0) {
+      chainPoint(last, y_ls_);
+      st = solveHardQp(last, y_ls_);
+      if (st == QpStatus::Solved) {
+        y_base_ = y_qp_;
+        break;
+      }
+      bottom_checked = true;
+    }
+    int solved = verified;  // the level whose QP is solved (or failed) in this round
+    if (st == QpStatus::Solved || st == QpStatus::Infeasible) {
       // Locate the first infeasible hard problem from the top: hard QPs are projections (identity
-      // Hessian over the null space), far cheaper than slack QPs, and the levels above the
-      // infeasible one are known feasible after it.
-      solved = verified;
-      for (; solved < last; ++solved) {
+      // Hessian over the null space), far cheaper than slack QPs.
+      const int end = bottom_checked ? last : last + 1;
+      st = QpStatus::Solved;
+      for (solved = first; solved < end; ++solved) {
         chainPoint(solved, y_ls_);
         st = solveHardQp(solved, y_ls_);
         if (st != QpStatus::Solved) break;
+      }
+      if (solved > last) {  // every level is feasible (only possible after a hint)
+        y_base_ = y_qp_;
+        break;
       }
       if (st == QpStatus::Infeasible || solved == last) {
         // The base point only has to lie in the least-squares set of the level above.
@@ -487,6 +515,8 @@ HqpStatus HqpSolver::solve(std::span<const Task> levels) {
           chainPoint(solved - 1, y_ls_);
           st = solveSlackQp(solved, levels[solved], y_ls_);
         }
+        // Where the budget stopped it too: the level is infeasible, the hint holds.
+        if (st == QpStatus::Solved || st == QpStatus::BudgetExhausted) slack_now_[solved] = 1;
       }
     }
     if (st != QpStatus::Solved) {
@@ -503,6 +533,7 @@ HqpStatus HqpSolver::solve(std::span<const Task> levels) {
     verified = solved + 1;
   }
   y_ = y_base_;
+  std::swap(slack_last_, slack_now_);
 
   // Diagnostics at the returned solution, against the original bounds.
   const double tol = settings_.qp.feasibility_tolerance;

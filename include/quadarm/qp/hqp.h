@@ -173,6 +173,9 @@ class HqpSolver {
   // Per level, the active rows of its last slack QP as stacked row indices (own rows among them
   // are the ones that had a slack variable and needed it: the next S starts from them).
   std::vector<std::vector<int>> warm_slack_;
+  // Per level, 1 where the slack QP was solved: in the previous solve (the hint of where the
+  // infeasible levels are) and in this one.
+  std::vector<char> slack_last_, slack_now_;
   std::vector<LevelDiagnostics> diagnostics_;
 };
 
