@@ -467,57 +467,73 @@ HqpStatus HqpSolver::solve(std::span<const Task> levels) {
       cascade_.leastSquaresCoefficients(p, r,
                                         coords_.segment(cascade_.offset(p), cascade_.rank(p)));
     }
-    // Levels in [verified, first) are known feasible. With a hint (the first level at or below
-    // `verified` that needed a slack QP in the previous solve, h), one hard QP at h - 1 checks the
-    // levels above it, and the bottom check is skipped; without one, the bottom hard QP comes
-    // first, as most ticks are feasible. Either way the level found is the first infeasible one,
-    // so the answer does not depend on the hint.
-    int first = verified;
-    bool bottom_checked = false;
+    // Find the first level whose hard problem is infeasible, in [first, end), and solve its slack
+    // QP. With a hint (h: the first level at or below `verified` that needed a slack QP in the
+    // previous solve), the hard QP at h goes first: feasible, the search continues below h;
+    // infeasible, h's slack QP is tried at once, and it is feasible exactly when every level above
+    // h is, which makes h the first infeasible level. Without a hint the bottom hard QP goes
+    // first, as most ticks are feasible. The level found is the same either way: the answer does
+    // not depend on the hint.
     int hint = -1;
     for (int p = verified; p <= last && hint < 0 && settings_.warm_start; ++p) {
       if (slack_last_[p]) hint = p;
     }
+    const auto slackQpAt = [&](int j) {
+      // The base point only has to lie in the least-squares set of the level above.
+      if (j == verified) return solveSlackQp(j, levels[j], y_base_);
+      chainPoint(j - 1, y_ls_);
+      return solveSlackQp(j, levels[j], y_ls_);
+    };
+    int first = verified, end = last + 1;
+    int solved = verified;  // the level whose QP is solved (or failed) in this round
+    bool searched = false;  // the slack QP of `solved` was already tried
     QpStatus st = QpStatus::Solved;
-    if (hint > verified) {
-      chainPoint(hint - 1, y_ls_);
-      st = solveHardQp(hint - 1, y_ls_);
-      if (st == QpStatus::Solved) first = hint;
-    } else if (hint < 0) {
+    if (hint >= 0) {
+      chainPoint(hint, y_ls_);
+      st = solveHardQp(hint, y_ls_);
+      if (st == QpStatus::Solved) {
+        first = hint + 1;
+      } else if (st == QpStatus::Infeasible) {
+        solved = hint;
+        st = slackQpAt(hint);
+        searched = st != QpStatus::Infeasible;
+        if (!searched) {  // a level above the hint is infeasible now
+          end = hint;
+          st = QpStatus::Solved;
+        }
+      }
+    } else {
       chainPoint(last, y_ls_);
       st = solveHardQp(last, y_ls_);
       if (st == QpStatus::Solved) {
         y_base_ = y_qp_;
         break;
       }
-      bottom_checked = true;
+      if (st == QpStatus::Infeasible) {
+        end = last;
+        st = QpStatus::Solved;
+      }
     }
-    int solved = verified;  // the level whose QP is solved (or failed) in this round
-    if (st == QpStatus::Solved || st == QpStatus::Infeasible) {
-      // Locate the first infeasible hard problem from the top: hard QPs are projections (identity
-      // Hessian over the null space), far cheaper than slack QPs.
-      const int end = bottom_checked ? last : last + 1;
-      st = QpStatus::Solved;
+    if (st == QpStatus::Solved && !searched) {
+      // Hard QPs from the top: projections (identity Hessian over the null space), far cheaper
+      // than slack QPs.
       for (solved = first; solved < end; ++solved) {
         chainPoint(solved, y_ls_);
         st = solveHardQp(solved, y_ls_);
         if (st != QpStatus::Solved) break;
       }
-      if (solved > last) {  // every level is feasible (only possible after a hint)
+      if (st == QpStatus::Solved && end > last) {  // every level's hard problem is feasible
         y_base_ = y_qp_;
         break;
       }
-      if (st == QpStatus::Infeasible || solved == last) {
-        // The base point only has to lie in the least-squares set of the level above.
-        if (solved == verified) {
-          st = solveSlackQp(solved, levels[solved], y_base_);
-        } else {
-          chainPoint(solved - 1, y_ls_);
-          st = solveSlackQp(solved, levels[solved], y_ls_);
-        }
+      // Infeasible at `solved`; or none in [first, end) is, and `end` is known to be.
+      if (st == QpStatus::Solved || st == QpStatus::Infeasible) {
+        st = slackQpAt(solved);
         // Where the budget stopped it too: the level is infeasible, the hint holds.
         if (st == QpStatus::Solved || st == QpStatus::BudgetExhausted) slack_now_[solved] = 1;
       }
+    } else if (searched) {
+      slack_now_[solved] = 1;
     }
     if (st != QpStatus::Solved) {
       // A QP failed (the iteration budget or cap, or numerically infeasible where it cannot be):
