@@ -49,7 +49,9 @@ namespace quadarm::qp {
 using HqpStatus = QpStatus;
 
 struct HqpSettings {
-  bool warm_start = true;  // start each level from its active set of the previous solve()
+  // Start each level from the previous solve(): its active sets, its slack rows, and where the
+  // infeasible levels were. Changes the work, and the answer only by round-off.
+  bool warm_start = true;
   // Rank threshold of the null-space QR, relative to the largest row norm of the level's A.
   double rank_threshold = 1e-10;
   // The slack QPs (only where a level's hard problem is infeasible) add delta |z|^2 to the level's
@@ -60,8 +62,9 @@ struct HqpSettings {
   // Active-set iterations of all the QPs of one solve() together (hard, locating and slack QPs,
   // proximal rounds included; qp.max_iterations still caps each QP). Counted, not timed, so a
   // run is reproducible. When it runs out, solve() returns BudgetExhausted (see the class
-  // comment). 200 leaves about twice the iterations the robot's recorded infeasible ticks need
-  // cold, and bounds the worst tick to well under 1 ms (docs/hqp.md gives the figures).
+  // comment). 150: the warm loops around the robot's recorded infeasible ticks need 4-12 a tick;
+  // the reach-ground tick cold needs 264, exhausts it and solves on the next tick; 150 bound
+  // the slowest of those ticks to about 0.45 ms on the development machine (docs/hqp.md).
   int iteration_budget = 150;
   QpSettings qp;  // tolerances and caps of every level's QP
 };
