@@ -185,13 +185,14 @@ TEST_P(RecordedTick, LoopWithExhaustedBudgetsAllocatesNothing) {
   ASSERT_EQ(s.solve(ticks[0]), QpStatus::Solved);
   const std::size_t eigen_before = test::forbiddenEigenAllocations();
   std::size_t allocations = 0;
+  int exhausted = 0;
   Eigen::internal::set_is_malloc_allowed(false);
   {
     quadarm::test::AllocationScope scope;
     for (int k = 1; k < 8; ++k) {
       // Alternately a budget that runs out and one that suffices.
       s.settings().iteration_budget = k % 2 == 0 ? 3 : kUnlimited;
-      s.solve(ticks[k]);
+      exhausted += s.solve(ticks[k]) == QpStatus::BudgetExhausted;
     }
     s.resetWarmStart();
     s.solve(ticks[0]);
@@ -201,6 +202,7 @@ TEST_P(RecordedTick, LoopWithExhaustedBudgetsAllocatesNothing) {
   EXPECT_EQ(allocations, 0u);
   EXPECT_EQ(test::forbiddenEigenAllocations(), eigen_before);
   EXPECT_EQ(s.status(), QpStatus::Solved);
+  EXPECT_GT(exhausted, 0);  // the loop did run out of budget
 }
 
 INSTANTIATE_TEST_SUITE_P(Hqp, RecordedTick, ::testing::ValuesIn(kRecorded));

@@ -88,7 +88,7 @@ class DenseQpSolver {
   Eigen::Ref<const Eigen::VectorXd> eqMultipliers() const { return core_.eqMultipliers(); }
   Eigen::Ref<const Eigen::VectorXd> ineqMultipliers() const { return core_.ineqMultipliers(); }
   // Indices of the active inequality rows at the solution, or where the iteration cap stopped
-  // the solve (MaxIterations): pass to solve() to warm start.
+  // the solve (MaxIterations) or the rows proved infeasible: pass to solve() to warm start.
   std::span<const int> activeSet() const { return core_.activeSet(); }
   int iterations() const { return iterations_; }           // active-set changes, all rounds
   int proximalRounds() const { return proximal_rounds_; }  // 0 when H was factorised as is
