@@ -40,6 +40,7 @@ const std::vector<MetricInfo>& metricCatalogue() {
       {"tick_cpu_us_p99", false, "99th percentile controller thread CPU time per tick (us)"},
       {"tick_cpu_us_p999", false, "99.9th percentile controller thread CPU time per tick (us)"},
       {"tick_cpu_us_max", false, "maximum controller thread CPU time per tick (us)"},
+      {"tick_cpu_us_max_at_s", false, "when the slowest tick ran (s of simulated time)"},
       {"torque_saturated_ticks", false,
        "ticks where the controller's eq. (11) torque exceeded a motor limit before any clamp"},
       {"friction_violation_ticks", false,

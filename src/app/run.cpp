@@ -1,5 +1,6 @@
 #include "quadarm/app/run.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -177,6 +178,9 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
   m["tick_cpu_us_p99"] = cpu.p99;
   m["tick_cpu_us_p999"] = cpu.p999;
   m["tick_cpu_us_max"] = cpu.max;
+  const auto slowest = std::max_element(tick_cpu_us.begin(), tick_cpu_us.end());
+  m["tick_cpu_us_max_at_s"] =
+      slowest == tick_cpu_us.end() ? 0.0 : (slowest - tick_cpu_us.begin()) * sim.controlPeriod_s();
   m["torque_clipped_ticks"] = sc.torque_clipped_ticks;
   m["nonfinite_state_ticks"] = cc.nonfinite_state_ticks;
   m["qp_fallback_ticks"] = cc.qp_fallback_ticks;

@@ -103,12 +103,23 @@ void WholeBodyCore::torquesFrom(const VectorY& y, control::JointCommand& command
   command.qd_ref_rad_s.setZero();
 }
 
-void WholeBodyCore::dampToStand(control::JointCommand& command) const {
+void WholeBodyCore::dampToStand(const control::RobotState& state,
+                                control::JointCommand& command) const {
+  // Joint PD toward the stand pose, run by the driver at its own rate. The references are moved
+  // toward the measured state so that, at this state, each of the PD's two terms is within half
+  // the motor limit: the command never asks for more than the motors have.
   command.tau_ff_Nm.setZero();
-  command.q_ref_rad = model_.standPose().tail<kNumJoints>();
-  command.qd_ref_rad_s.setZero();
   command.kp_Nm_rad.setConstant(config_.damp_kp_Nm_rad);
   command.kd_Nm_s_rad.setConstant(config_.damp_kd_Nm_s_rad);
+  for (int j = 0; j < kNumJoints; ++j) {
+    const double half_limit = 0.5 * model_.limits(j).tau_max_Nm;
+    const double q = state.q[7 + j], qd = state.v[L::jointVdot(j)];
+    const double max_error_rad = half_limit / config_.damp_kp_Nm_rad;
+    const double max_rate_rad_s = half_limit / config_.damp_kd_Nm_s_rad;
+    command.q_ref_rad[j] =
+        q + std::clamp(model_.standPose()[7 + j] - q, -max_error_rad, max_error_rad);
+    command.qd_ref_rad_s[j] = qd + std::clamp(-qd, -max_rate_rad_s, max_rate_rad_s);
+  }
 }
 
 void WholeBodyCore::compute(const control::RobotState& state, const control::OperatorCommand& op,
@@ -142,7 +153,7 @@ void WholeBodyCore::compute(const control::RobotState& state, const control::Ope
       friction_violated = friction_violated || !forcesKeepFriction(y_);  // contacts changed
       torquesFrom(y_, command);
     } else {
-      dampToStand(command);
+      dampToStand(state, command);
     }
   }
   if (friction_violated) ++counters_.friction_violation_ticks;

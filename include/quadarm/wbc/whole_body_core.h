@@ -95,7 +95,7 @@ class WholeBodyCore {
   void buildCoreLevels(const model::VectorQ& q, const model::VectorV& v);
   // Eq. (11) at the current state; counts a saturation before the last-resort clamp.
   void torquesFrom(const VectorY& y, control::JointCommand& command);
-  void dampToStand(control::JointCommand& command) const;
+  void dampToStand(const control::RobotState& state, control::JointCommand& command) const;
   // True when y keeps the friction pyramids, the normal bounds and the swing pins.
   bool forcesKeepFriction(const VectorY& y) const;
   void writeDiagnostics(qp::HqpStatus status, bool solved);
