@@ -38,6 +38,7 @@ set_target_properties(wbc_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINA
 
 # plan/: the trot's gait, LIP MPC and swing trajectories (pure maths: no model, no MuJoCo).
 quadarm_test(plan_tests SOURCES plan/gait_test.cpp plan/lip_mpc_test.cpp plan/swing_trajectory_test.cpp
-                         LIBS quadarm_plan_loco)
+                         plan/ee_governor_test.cpp
+                         LIBS quadarm_plan)
 # The controller fuzz in short (issue 8 item 9): 1e4 random ticks, every count 0.
 add_test(NAME controller_fuzz_1e4 COMMAND controller_fuzz --ticks 10000 --seed 1)

@@ -54,7 +54,12 @@ double EeGovernor::speedScaleFor(const EeGovernorInput& in) const {
 
 void EeGovernor::capToward(const Eigen::Vector3d& n, double distance, double acc_max,
                            Eigen::Vector3d& v) {
-  const double cap = std::sqrt(2.0 * acc_max * std::max(0.0, distance));
+  // The largest speed toward the boundary from which the reference can still stop on it in
+  // discrete steps of dt: v dt + v^2 / (2 a) = d (the continuous sqrt(2 a d) overshoots by up
+  // to a dt^2 and brakes harder than a in the last ticks).
+  const double d = std::max(0.0, distance);
+  const double a_dt = acc_max * dt_s_;
+  const double cap = -a_dt + std::sqrt(a_dt * a_dt + 2.0 * acc_max * d);
   const double along = v.dot(n);
   if (along > cap) {
     v -= (along - cap) * n;
@@ -114,6 +119,7 @@ void EeGovernor::applyOrientationBound(Eigen::Vector3d& w) {
 
 void EeGovernor::update(const EeGovernorInput& in, double dt_s) {
   at_boundary_ = false;
+  dt_s_ = dt_s;
   if (!in.twist_cmd.isApprox(last_cmd_, 0.0)) {
     last_cmd_ = in.twist_cmd;
     refused_m_ = 0.0;

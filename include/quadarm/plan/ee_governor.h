@@ -90,7 +90,7 @@ class EeGovernor {
 
  private:
   double speedScaleFor(const EeGovernorInput& in) const;
-  // Caps the component of v along the outward unit normal n at sqrt(2 a d), d the distance left.
+  // Caps the component of v along the outward unit normal n so that it can stop within distance.
   void capToward(const Eigen::Vector3d& n, double distance, double acc_max, Eigen::Vector3d& v);
   void applyPositionBounds(const EeGovernorInput& in, Eigen::Vector3d& v);
   void applyOrientationBound(Eigen::Vector3d& w);
@@ -104,6 +104,7 @@ class EeGovernor {
   Eigen::Vector3d vel_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d omega_ = Eigen::Vector3d::Zero();
   Eigen::Matrix<double, 6, 1> last_cmd_ = Eigen::Matrix<double, 6, 1>::Zero();
+  double dt_s_ = 0.002;  // of the current update
   double speed_scale_ = 1.0;
   double refused_m_ = 0.0;
   double refused_rad_ = 0.0;

@@ -1,0 +1,151 @@
+// The end-effector reference governor against independent checks: a pseudo-inverse for the
+// speed limit, finite differences of its own trajectory for the acceleration limit, and the
+// geometry of its bounds.
+#include "quadarm/plan/ee_governor.h"
+
+#include <random>
+
+#include <Eigen/Geometry>
+#include <Eigen/QR>
+#include <gtest/gtest.h>
+
+#include "alloc_counter.h"
+
+namespace quadarm::plan {
+namespace {
+
+constexpr double kDt = 0.002;
+
+// A governor at the stand pose's EE position (world), base at the origin, a well-conditioned J.
+struct Fixture {
+  EeGovernorLimits limits;
+  EeGovernorInput in;
+  EeGovernor gov;
+  Eigen::Vector3d start{0.58, 0.0, 0.915};
+  Fixture() : gov(limits) {
+    in.base_pos_m = Eigen::Vector3d(0.0, 0.0, 0.424);
+    in.J.leftCols<6>().setIdentity();
+    in.J.rightCols<6>() = 2.0 * Eigen::Matrix<double, 6, 6>::Identity();
+    in.arm_speed_limit_rad_s.setConstant(0.6);
+    gov.reset(start, Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.1, 0.0, 0.7));
+    in.ee_pos_m = start;
+  }
+  // Runs n ticks with the measured hand following the reference exactly.
+  void run(int n) {
+    for (int k = 0; k < n; ++k) {
+      gov.update(in, kDt);
+      in.ee_pos_m = gov.pos_m();
+    }
+  }
+};
+
+TEST(EeGovernorTest, SpeedIsScaledToTheJointLimitsOfTheLeastNormRates) {
+  std::mt19937 rng(3);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  Fixture f;
+  for (int c = 0; c < 50; ++c) {
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 12; ++j) f.in.J(i, j) = normal(rng);
+    for (int i = 0; i < 6; ++i) f.in.twist_cmd[i] = 0.5 * normal(rng);
+    EeGovernor gov(f.limits);
+    gov.reset(f.start, Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.1, 0.0, 0.7));
+    gov.update(f.in, kDt);
+    // Oracle: the weighted least-norm rates from a pseudo-inverse of J W^(1/2).
+    Eigen::Matrix<double, 12, 1> limit;
+    limit << Eigen::Vector3d::Constant(f.limits.torso_speed_m_s),
+        Eigen::Vector3d::Constant(f.limits.torso_rate_rad_s), f.in.arm_speed_limit_rad_s;
+    const Eigen::MatrixXd JW = f.in.J * limit.asDiagonal();
+    const Eigen::VectorXd u = JW.completeOrthogonalDecomposition().solve(
+        Eigen::VectorXd(gov.speedScale() * f.in.twist_cmd));
+    const double usage = u.cwiseAbs().maxCoeff();  // |x_i| / limit_i with x = W^(1/2) u
+    EXPECT_LE(usage, f.limits.speed_margin + 1e-9);
+    if (gov.speedScale() < 1.0) EXPECT_NEAR(usage, f.limits.speed_margin, 1e-9);
+  }
+}
+
+TEST(EeGovernorTest, AJoystickStepBecomesARampWithinTheAccelerationLimit) {
+  Fixture f;
+  f.in.twist_cmd << 0.05, 0.0, 0.0, 0.0, 0.0, 0.1;
+  Eigen::Vector3d v_prev = Eigen::Vector3d::Zero(), w_prev = Eigen::Vector3d::Zero();
+  for (int k = 0; k < 200; ++k) {
+    f.run(1);
+    EXPECT_LE((f.gov.vel_m_s() - v_prev).norm(), f.limits.acc_max_m_s2 * kDt + 1e-12);
+    EXPECT_LE((f.gov.omega_rad_s() - w_prev).norm(), f.limits.alpha_max_rad_s2 * kDt + 1e-12);
+    v_prev = f.gov.vel_m_s();
+    w_prev = f.gov.omega_rad_s();
+  }
+  EXPECT_NEAR(f.gov.vel_m_s().x(), 0.05, 1e-12);  // reached, nothing refused at steady state
+  // What was refused is the ramp alone: v^2 / (2 a) for each part.
+  EXPECT_NEAR(f.gov.refusedSinceCommand_m(), 0.05 * 0.05 / (2.0 * f.limits.acc_max_m_s2), 1e-4);
+}
+
+TEST(EeGovernorTest, StopsOnTheBoxBoundaryBrakingWithinItsLimitAndDoesNotWindUp) {
+  Fixture f;
+  f.in.twist_cmd << 0.2, 0.0, 0.0, 0.0, 0.0, 0.0;  // far past the box's +x face
+  const double face = f.start.x() + f.limits.box_half_extent_m.x();
+  double v_prev = 0.0, refused_prev = 0.0;
+  for (int k = 0; k < 2500; ++k) {  // 5 s
+    f.run(1);
+    EXPECT_LE(f.gov.pos_m().x(), face + 1e-9);
+    EXPECT_LE(std::abs(f.gov.vel_m_s().x() - v_prev), f.limits.acc_max_m_s2 * kDt + 1e-9);
+    EXPECT_GE(f.gov.refusedSinceCommand_m(), refused_prev);
+    v_prev = f.gov.vel_m_s().x();
+    refused_prev = f.gov.refusedSinceCommand_m();
+  }
+  EXPECT_NEAR(f.gov.pos_m().x(), face, 1e-3);
+  EXPECT_TRUE(f.gov.atBoundary());
+  EXPECT_GT(f.gov.refusedSinceCommand_m(), 0.5);  // most of 1 m asked was refused
+  // Reversing: it leaves the boundary at once, no jump, and the refusal starts again from 0.
+  f.in.twist_cmd[0] = -0.05;
+  const Eigen::Vector3d before = f.gov.pos_m();
+  f.run(1);
+  EXPECT_LT(f.gov.pos_m().x(), before.x());
+  EXPECT_LT((f.gov.pos_m() - before).norm(), 0.05 * kDt + 1e-12);
+  EXPECT_LT(f.gov.refusedSinceCommand_m(), 0.05 * kDt + 1e-12);
+}
+
+TEST(EeGovernorTest, KeepsTheHandOutOfTheTrunkAndCloseToTheMeasuredHand) {
+  Fixture f;
+  f.in.twist_cmd << -0.2, 0.0, -0.2, 0.0, 0.0, 0.0;  // down and back, into the trunk
+  const KeepOutBox& trunk = f.limits.keep_out[0];
+  for (int k = 0; k < 3000; ++k) {
+    f.run(1);
+    const Eigen::Vector3d p = f.gov.pos_m() - f.in.base_pos_m;  // base frame (no rotation)
+    const Eigen::Vector3d closest = p.cwiseMax(trunk.min_m).cwiseMin(trunk.max_m);
+    ASSERT_GE((p - closest).norm(), f.limits.hand_radius_m - 1e-6) << "tick " << k;
+  }
+  // A hand that does not follow: the reference stops max_tracking_error_m ahead of it.
+  Fixture g;
+  g.in.twist_cmd << 0.0, 0.1, 0.0, 0.0, 0.0, 0.0;
+  for (int k = 0; k < 1500; ++k) g.gov.update(g.in, kDt);  // measured hand stays at the start
+  EXPECT_LE((g.gov.pos_m() - g.start).norm(), g.limits.max_tracking_error_m + 1e-9);
+  EXPECT_GT((g.gov.pos_m() - g.start).norm(), 0.9 * g.limits.max_tracking_error_m);
+}
+
+TEST(EeGovernorTest, FrozenItHoldsStillAndAllocatesNothing) {
+  Fixture f;
+  f.in.twist_cmd << 0.05, 0.02, 0.0, 0.0, 0.1, 0.0;
+  f.run(100);
+  f.in.frozen = true;
+  const Eigen::Vector3d pos = f.gov.pos_m();
+  const Eigen::Matrix3d R = f.gov.R();
+  const test::AllocationScope scope;
+  f.run(50);
+  EXPECT_EQ(scope.allocations(), 0u);
+  EXPECT_EQ(f.gov.pos_m(), pos);
+  EXPECT_TRUE(f.gov.R().isApprox(R, 0.0));
+  EXPECT_EQ(f.gov.vel_m_s().norm(), 0.0);
+}
+
+TEST(EeGovernorTest, OrientationStaysWithinItsConeAroundTheStart) {
+  Fixture f;
+  f.in.twist_cmd << 0.0, 0.0, 0.0, 0.0, 0.0, 1.0;
+  for (int k = 0; k < 3000; ++k) {
+    f.run(1);
+    ASSERT_LE(Eigen::AngleAxisd(f.gov.R()).angle(), f.limits.max_rotation_rad + 1e-6);
+  }
+  EXPECT_NEAR(Eigen::AngleAxisd(f.gov.R()).angle(), f.limits.max_rotation_rad, 1e-2);
+}
+
+}  // namespace
+}  // namespace quadarm::plan
