@@ -1,4 +1,5 @@
 add_library(quadarm_model
+  input_file.cpp
   mujoco_handles.cpp
   robot_model.cpp
   robot_dynamics.cpp)
