@@ -1,18 +1,20 @@
 #include "quadarm/app/scenario.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <sstream>
 
 #include "quadarm/app/metrics.h"
 #include "quadarm/app/yaml_reader.h"
+#include "quadarm/model/input_file.h"
 
 namespace quadarm::app {
 namespace fs = std::filesystem;
 
 namespace {
 
-constexpr double kMaxDuration_s = 3600.0;
 constexpr double kMaxLinearSpeed_m_s = 2.0;
 constexpr double kMaxAngularSpeed_rad_s = 5.0;
 constexpr double kMaxPushForce_N = 2000.0;
@@ -23,9 +25,9 @@ std::string resolveScene(const YamlReader& in, const YAML::Node& node) {
   const bool is_path = scene.find('/') != std::string::npos || scene.ends_with(".xml");
   const fs::path candidate = is_path ? fs::path(in.file()).parent_path() / scene
                                      : fs::path(modelsDir()) / "scenes" / (scene + ".xml");
-  if (!fs::is_regular_file(candidate)) {
-    in.fail(node, "scene", "a scene name (flat, slope20, stairs10) or an MJCF path",
-            "'" + scene + "' (no file " + candidate.string() + ")");
+  if (const auto problem = model::notARegularFile(candidate.string())) {
+    in.fail(node, "scene", "a scene name (flat, slope20, stairs10) or an MJCF file",
+            "'" + scene + "' (" + *problem + " at " + candidate.string() + ")");
   }
   return candidate.lexically_normal().string();
 }
@@ -74,8 +76,8 @@ void readWbc(const YamlReader& in, const YAML::Node& node, wbc::ManipulationConf
         in.number(node["ee_min_height_m"], f + ".ee_min_height_m", 0.0, 2.0);
   }
   if (node["qp_max_iterations"]) {
-    out.qp_max_iterations =
-        static_cast<int>(in.number(node["qp_max_iterations"], f + ".qp_max_iterations", 0, 100000));
+    out.qp_max_iterations = static_cast<int>(
+        in.integer(node["qp_max_iterations"], f + ".qp_max_iterations", 0, 100000));
   }
 }
 
@@ -166,7 +168,11 @@ Expectation readExpectation(const YamlReader& in, const std::string& key, const 
   if (info == nullptr) in.fail(node, field, "a metric name from docs/metrics.md", "'" + key + "'");
   Expectation x;
   x.metric = key;
-  if (info->is_bool) {
+  if (info->type == MetricType::Text) {
+    in.fail(node, field, "a number or true/false metric (texts are not expectable)",
+            "the text metric '" + key + "'");
+  }
+  if (info->type == MetricType::Boolean) {
     x.kind = Expectation::Kind::Equals;
     x.is_bool = true;
     x.bool_value = in.boolean(node, field);
@@ -183,6 +189,22 @@ Expectation readExpectation(const YamlReader& in, const std::string& key, const 
 }
 
 }  // namespace
+
+double minDuration_s(const sim::SimConfig& sim) {
+  return 1.0 / sim.control_rate_hz;
+}
+
+std::string durationError(const std::string& source, double value_s, const std::string& found,
+                          const sim::SimConfig& sim) {
+  if (std::isfinite(value_s) && value_s >= minDuration_s(sim) && value_s <= kMaxDuration_s) {
+    return {};
+  }
+  std::ostringstream msg;
+  msg << source << ": expected a number of seconds in [" << minDuration_s(sim) << ", "
+      << kMaxDuration_s << "] (at least one control period at " << sim.control_rate_hz
+      << " Hz), found '" << model::oneLine(found) << "'";
+  return msg.str();
+}
 
 std::string modelsDir() {
   if (const char* env = std::getenv("QUADARM_MODELS_DIR"); env != nullptr && *env != '\0') {
@@ -201,34 +223,43 @@ Scenario loadScenario(const std::string& path) {
   Scenario s;
   s.path = path;
   if (!root["format_version"]) in.fail(root, "format_version", "1", "nothing");
-  const double version = in.number(root["format_version"], "format_version", 1, 1);
-  (void)version;
+  in.integer(root["format_version"], "format_version", kScenarioFormatVersion,
+             kScenarioFormatVersion);
   s.name = root["name"] ? in.string(root["name"], "name") : fs::path(path).stem().string();
+  // The name goes into the metrics JSON, which must be UTF-8; the file's own text was checked
+  // when it was parsed, a default taken from the file name was not.
+  if (!model::isValidUtf8(s.name)) {
+    in.fail(root, "name", "UTF-8 text (the default is the file name)", "bytes that are not UTF-8");
+  }
   if (root["description"]) s.description = in.string(root["description"], "description");
   if (!root["scene"]) in.fail(root, "scene", "a scene name or MJCF path", "nothing");
   s.scene_path = resolveScene(in, root["scene"]);
   s.robot_path = (fs::path(modelsDir()) / "quadarm.xml").string();
   if (root["robot"]) {
     const fs::path robot = fs::path(path).parent_path() / in.string(root["robot"], "robot");
-    if (!fs::is_regular_file(robot)) {
-      in.fail(root["robot"], "robot", "an MJCF file", "no file " + robot.string());
+    if (const auto problem = model::notARegularFile(robot.string())) {
+      in.fail(root["robot"], "robot", "an MJCF file", *problem + " at " + robot.string());
     }
     s.robot_path = robot.string();
   }
-  if (!root["duration_s"]) in.fail(root, "duration_s", "a duration in s", "nothing");
-  s.duration_s = in.number(root["duration_s"], "duration_s", 1e-3, kMaxDuration_s);
+  // Rates are whole numbers of Hz, so that "a whole divisor" below is exact.
+  long physics_hz = std::lround(s.sim.physics_rate_hz);
+  long control_hz = std::lround(s.sim.control_rate_hz);
   if (root["physics_rate_hz"]) {
-    s.sim.physics_rate_hz = in.number(root["physics_rate_hz"], "physics_rate_hz", 100, 20000);
+    physics_hz = in.integer(root["physics_rate_hz"], "physics_rate_hz", 100, 20000);
   }
   if (root["control_rate_hz"]) {
-    s.sim.control_rate_hz = in.number(root["control_rate_hz"], "control_rate_hz", 10, 20000);
+    control_hz = in.integer(root["control_rate_hz"], "control_rate_hz", 10, 20000);
   }
-  const double ratio = s.sim.physics_rate_hz / s.sim.control_rate_hz;
-  if (ratio < 1.0 || std::abs(ratio - std::round(ratio)) > 1e-9) {
+  if (control_hz > physics_hz || physics_hz % control_hz != 0) {
     in.fail(root["control_rate_hz"] ? root["control_rate_hz"] : root, "control_rate_hz",
-            "a whole divisor of physics_rate_hz (" + std::to_string(s.sim.physics_rate_hz) + ")",
-            std::to_string(s.sim.control_rate_hz));
+            "a whole divisor of physics_rate_hz (" + std::to_string(physics_hz) + ")",
+            std::to_string(control_hz));
   }
+  s.sim.physics_rate_hz = static_cast<double>(physics_hz);
+  s.sim.control_rate_hz = static_cast<double>(control_hz);
+  if (!root["duration_s"]) in.fail(root, "duration_s", "a duration in s", "nothing");
+  s.duration_s = in.number(root["duration_s"], "duration_s", minDuration_s(s.sim), kMaxDuration_s);
 
   if (const YAML::Node init = root["initial"]) {
     in.requireMap(init, "initial", {"mode", "base_offset_m", "yaw_rad"});

@@ -86,7 +86,7 @@ TEST(ScenarioTest, UnknownKey) {
 TEST(ScenarioTest, WrongType) {
   const std::string msg = errorOf("format_version: 1\nscene: flat\nduration_s: long\n");
   EXPECT_NE(
-      msg.find("bad.yaml:3: field 'duration_s': expected a number in [0.001, 3600], found 'long'"),
+      msg.find("bad.yaml:3: field 'duration_s': expected a number in [0.002, 3600], found 'long'"),
       std::string::npos)
       << msg;
 }

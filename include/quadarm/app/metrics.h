@@ -9,9 +9,14 @@
 
 namespace quadarm::app {
 
+// What a metric's value is, and so what an `expect` may say about it: a number takes max, min or
+// equals; a boolean takes true or false; a text (the scenario's name, the fall reason) describes
+// the run and is not expectable.
+enum class MetricType { Number, Boolean, Text };
+
 struct MetricInfo {
   const char* key;
-  bool is_bool;
+  MetricType type;
   const char* meaning;
 };
 

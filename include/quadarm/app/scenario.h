@@ -17,6 +17,7 @@ namespace quadarm::app {
 
 inline constexpr int kScenarioFormatVersion = 1;
 inline constexpr double kHoldForever_s = std::numeric_limits<double>::infinity();
+inline constexpr double kMaxDuration_s = 3600.0;
 
 struct TimelineEvent {
   enum class Kind { EeTwist, BaseVelocity, Mode, Push };
@@ -62,6 +63,15 @@ struct Scenario {
 
 // Directory with the robot and scene MJCFs: $QUADARM_MODELS_DIR if set, else the source tree's.
 std::string modelsDir();
+
+// The shortest run: one control period (a shorter one would run no control tick).
+double minDuration_s(const sim::SimConfig& sim);
+
+// Empty when value_s is a valid run duration for these rates (finite, within [minDuration_s,
+// kMaxDuration_s], the range of the file's duration_s); otherwise the one-line message
+// "<source>: expected ..., found '<found>'", for --duration (found: the text as given).
+std::string durationError(const std::string& source, double value_s, const std::string& found,
+                          const sim::SimConfig& sim);
 
 // Reads and validates a scenario file. Throws InputError (one line: file, field, expected, found).
 Scenario loadScenario(const std::string& path);

@@ -12,11 +12,19 @@
 
 namespace quadarm::app {
 
+// A scenario is a page of text; a larger file is not one (and would only cost memory).
+inline constexpr long kMaxYamlBytes = 1L << 20;
+// Nodes visited when the parsed tree is checked. Aliases share nodes, so a small file can name
+// an exponential number of them ("billion laughs"); this bounds the check's work.
+inline constexpr long kMaxYamlNodes = 100000;
+
 class YamlReader {
  public:
   explicit YamlReader(std::string file) : file_(std::move(file)) {}
 
-  // Parses the file; throws InputError for a missing file or a syntax error.
+  // Parses the file; throws InputError for a path that is not a regular file, a file over
+  // kMaxYamlBytes, a syntax error, a second document, a key given twice in a map, a key that is
+  // not a plain scalar, or text that is not UTF-8: all found here, before any field is read.
   YAML::Node parseFile() const;
 
   [[noreturn]] void fail(const YAML::Node& node, const std::string& field,
@@ -27,6 +35,8 @@ class YamlReader {
                   std::initializer_list<const char*> allowed) const;
 
   double number(const YAML::Node& node, const std::string& field, double min, double max) const;
+  // A whole number within [min, max] (rates, counts, versions): '500.0000001' is refused.
+  long integer(const YAML::Node& node, const std::string& field, long min, long max) const;
   bool boolean(const YAML::Node& node, const std::string& field) const;
   std::string string(const YAML::Node& node, const std::string& field) const;
   // One of `choices`; returns its index.
@@ -46,6 +56,8 @@ class YamlReader {
     return out;
   }
 
+  // What was found, for a message: "nothing", "'text'" (one line, long text cut), "a list of N",
+  // "a map".
   static std::string describe(const YAML::Node& node);
   const std::string& file() const { return file_; }
 
