@@ -12,8 +12,8 @@ namespace fs = std::filesystem;
 
 HqpDump::HqpDump(const std::string& dir, long every_n) : dir_(dir), every_n_(every_n) {
   std::error_code error;
-  fs::create_directories(dir, error);
-  if (error || !fs::is_directory(dir)) {
+  created_dir_ = fs::create_directories(dir, error);
+  if (error || !fs::is_directory(fs::status(dir, error))) {
     throw InputError("--dump-hqp '" + dir + "': expected a directory that can be created, found " +
                      (error ? error.message() : "a file"));
   }
@@ -21,6 +21,13 @@ HqpDump::HqpDump(const std::string& dir, long every_n) : dir_(dir), every_n_(eve
     throw InputError("--dump-every: expected a whole number >= 1, found " +
                      std::to_string(every_n));
   }
+}
+
+HqpDump::~HqpDump() {
+  if (ended_) return;
+  std::error_code ignored;
+  for (const std::string& f : written_) fs::remove(f, ignored);
+  if (created_dir_) fs::remove(dir_, ignored);  // only if empty: never what others put there
 }
 
 void HqpDump::onStart(const sim::Simulation&, const control::Controller& controller) {
@@ -41,12 +48,21 @@ void HqpDump::onControlPeriod(const sim::Simulation&, const control::Controller&
     qp::HqpProblem problem;
     problem.num_vars = hqp.hqpSolver().numVars();
     problem.levels.assign(hqp.hqpLevels().begin(), hqp.hqpLevels().end());
-    qp::writeHqpProblemFile((fs::path(dir_) / name).string(), problem);
+    const std::string path = (fs::path(dir_) / name).string();
+    written_.push_back(path);
+    try {
+      qp::writeHqpProblemFile(path, problem);
+    } catch (const std::runtime_error& e) {
+      throw InputError("--dump-hqp '" + dir_ + "': expected a writable directory, found " +
+                       e.what());
+    }
     ++files_;
   }
   ++tick_;
 }
 
-void HqpDump::onEnd(const sim::Simulation&) {}
+void HqpDump::onEnd(const sim::Simulation&) {
+  ended_ = true;
+}
 
 }  // namespace quadarm::app

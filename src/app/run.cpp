@@ -44,6 +44,13 @@ std::vector<std::string> checkExpectations(const std::vector<Expectation>& expec
       continue;
     }
     const auto& value = metrics.at(x.metric);
+    // The scenario reader matched each expectation to its metric's type; a value of another type
+    // here is a defect of the run, reported as a failure rather than thrown.
+    if (x.is_bool != value.is_boolean() || (!x.is_bool && !value.is_number())) {
+      failed.push_back(x.metric + ": expected a " + (x.is_bool ? "true/false" : "number") +
+                       " metric, the run produced " + value.type_name());
+      continue;
+    }
     if (x.is_bool) {
       if (value.get<bool>() != x.bool_value) {
         failed.push_back(x.metric + ": expected " + (x.bool_value ? "true" : "false") + ", got " +
@@ -66,8 +73,24 @@ std::vector<std::string> checkExpectations(const std::vector<Expectation>& expec
   return failed;
 }
 
+void checkScenario(const Scenario& scenario) {
+  const model::RobotModel robot(scenario.robot_path);
+  sim::Simulation sim(scenario.scene_path, scenario.sim);
+  addPushes(scenario, sim);
+  std::unique_ptr<control::Controller> controller = makeController(scenario.controller, robot);
+  sim.reset(initialPose(scenario, robot), model::VectorV::Zero());
+  controller->reset(sim.state());
+}
+
 RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
   const double duration_s = options.duration_s.value_or(scenario.duration_s);
+  // The CLI checks --duration with the text as given; this guards every other caller, since the
+  // tick count and its buffers follow from the duration.
+  if (const std::string error =
+          durationError("--duration", duration_s, std::to_string(duration_s), scenario.sim);
+      !error.empty()) {
+    throw InputError(error);
+  }
   const model::RobotModel robot(scenario.robot_path);
   sim::Simulation sim(scenario.scene_path, scenario.sim);
   addPushes(scenario, sim);
@@ -156,7 +179,9 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
 
   if (log) log->commit();
   if (metrics_file) {
-    metrics_file->stream() << m.dump(2) << '\n';
+    // Text from the model (a geom name in fall_reason) is not checked as UTF-8 the way the
+    // scenario is: replace what is not UTF-8 rather than throw after the whole run.
+    metrics_file->stream() << m.dump(2, ' ', false, Metrics::error_handler_t::replace) << '\n';
     metrics_file->commit();
   }
   return result;

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "quadarm/app/input_error.h"
+#include "quadarm/model/input_file.h"
 #include "quadarm/render/egl_context.h"
 #include "quadarm/render/ffmpeg_encoder.h"
 #include "quadarm/render/render_error.h"
@@ -25,12 +26,19 @@ void checkWritable(const std::string& path) {
     throw app::InputError("--video '" + path + "': expected a file name ending in .mp4, found '" +
                           target.extension().string() + "'");
   }
-  if (!fs::is_directory(dir)) {
+  // Non-throwing status: a path the system cannot resolve (too long, a symlink loop) is bad
+  // input, reported like any other.
+  std::error_code error;
+  if (!fs::is_directory(fs::status(dir, error))) {
     throw app::InputError("--video '" + path + "': expected an existing directory '" +
-                          dir.string() + "', found none");
+                          dir.string() + "', found " + (error ? error.message() : "none"));
   }
-  if (fs::is_directory(target)) {
-    throw app::InputError("--video '" + path + "': expected a file name, found a directory");
+  const fs::file_status status = fs::status(target, error);
+  if (status.type() != fs::file_type::not_found) {
+    if (const auto problem = model::notARegularFile(path)) {
+      throw app::InputError("--video '" + path +
+                            "': expected a regular file or a new file name, found " + *problem);
+    }
   }
   if (::access(dir.c_str(), W_OK) != 0) {
     throw app::InputError("--video '" + path + "': cannot write in '" + dir.string() + "'");
@@ -103,7 +111,12 @@ void VideoRecorder::onEnd(const sim::Simulation&) {
   if (!encoder_) throw RenderError("--video '" + path_ + "': the run ended before it started");
   encoder_->finish();
   encoder_.reset();
-  fs::rename(temp_path_, path_);
+  std::error_code error;
+  fs::rename(temp_path_, path_, error);
+  if (error) {
+    throw app::InputError("--video '" + path_ + "': expected the file to be written, found " +
+                          error.message());
+  }
   committed_ = true;
 }
 

@@ -41,6 +41,10 @@ struct RunResult {
   bool passed() const { return failed_expectations.empty(); }
 };
 
+// Sets up everything a run of the scenario would (robot model, scene, pushes, controller, initial
+// state) without running it: `quadarm check`. Throws what runScenario would throw in setup.
+void checkScenario(const Scenario& scenario);
+
 // Throws InputError for bad input found while setting up (before any output file is written).
 RunResult runScenario(const Scenario& scenario, const RunOptions& options);
 
