@@ -1,9 +1,12 @@
 // hqp_solve FILE: reads an HQP problem file (docs/hqp.md), solves it with HqpSolver and prints the
 // solution and, per level, the status, equality residual, slack norm, rank and iterations.
-// Exit code: 0 when every level is Solved, 1 when the solve is not, 2 on a usage or file error.
+// Exit code: 0 when every level is Solved, 1 when the solve is not, 2 on a usage or file error
+// (one line on stderr; sizes over the maxima of docs/hqp.md are file errors, refused before any
+// allocation), 3 on an internal error (a defect, still reported in one line).
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -18,9 +21,36 @@ constexpr const char* kUsage =
     "  then one line per level: status, |A y - b|, |max(0, D y - f)|, rank, active rows,\n"
     "  iterations, time. --cold: no warm start (it makes no difference on a single solve).\n";
 
+constexpr int kExitBadInput = 2;
+constexpr int kExitInternalError = 3;
+
+// One line for stderr: control characters (a newline in a quoted path) become spaces.
+std::string oneLine(std::string text) {
+  for (char& c : text) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = ' ';
+  }
+  return text;
+}
+
+int solve(int argc, char** argv);
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Nothing escapes as an abort: anything that reaches here is a defect, reported in one line.
+  try {
+    return solve(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "hqp_solve: internal error: %s\n", oneLine(e.what()).c_str());
+  } catch (...) {
+    std::fprintf(stderr, "hqp_solve: internal error: an unknown exception\n");
+  }
+  return kExitInternalError;
+}
+
+namespace {
+
+int solve(int argc, char** argv) {
   using namespace quadarm::qp;
   std::string path;
   bool cold = false;
@@ -33,26 +63,29 @@ int main(int argc, char** argv) {
     } else if (path.empty()) {
       path = argv[i];
     } else {
-      std::fputs(kUsage, stderr);
-      return 2;
+      std::fprintf(stderr, "hqp_solve: expected one FILE, found a second argument '%s' (see %s)\n",
+                   oneLine(argv[i]).c_str(), "hqp_solve --help");
+      return kExitBadInput;
     }
   }
   if (path.empty()) {
-    std::fputs(kUsage, stderr);
-    return 2;
+    std::fputs("hqp_solve: expected a FILE, found none (see hqp_solve --help)\n", stderr);
+    return kExitBadInput;
   }
   HqpProblem problem;
   try {
+    // The reader refuses a size over the maxima before allocating it (kMaxHqpVars ... in
+    // hqp_problem_file.h), which also bounds the solver's setup below.
     problem = readHqpProblemFile(path);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "hqp_solve: %s\n", e.what());
-    return 2;
+  } catch (const std::runtime_error& e) {
+    std::fprintf(stderr, "hqp_solve: %s\n", oneLine(e.what()).c_str());
+    return kExitBadInput;
   }
   if (problem.num_vars < 1 || problem.levels.empty()) {
     std::fprintf(stderr,
                  "hqp_solve: %s: expected at least 1 variable and 1 level, found %d and %zu\n",
-                 path.c_str(), problem.num_vars, problem.levels.size());
-    return 2;
+                 oneLine(path).c_str(), problem.num_vars, problem.levels.size());
+    return kExitBadInput;
   }
   std::vector<LevelShape> shapes;
   for (const Task& t : problem.levels) shapes.push_back(shapeOf(t));
@@ -77,3 +110,5 @@ int main(int argc, char** argv) {
   }
   return status == QpStatus::Solved ? 0 : 1;
 }
+
+}  // namespace

@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <charconv>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -14,6 +15,17 @@ namespace {
 
 constexpr const char* kMagic = "quadarm-hqp";
 constexpr int kVersion = 1;
+constexpr std::size_t kMaxShownChars = 40;  // of a found token in a message
+
+// A token as shown in a message: one line (control characters as '?') and cut when long.
+std::string shown(const std::string& text) {
+  std::string out;
+  for (const char c : text.substr(0, kMaxShownChars)) {
+    const auto u = static_cast<unsigned char>(c);
+    out += (u < 0x20 || u == 0x7f) ? '?' : c;
+  }
+  return text.size() > kMaxShownChars ? out + "..." : out;
+}
 
 std::string quoted(const std::string& s) {
   std::string out = "\"";
@@ -96,7 +108,7 @@ class Tokenizer {
     return t;
   }
 
-  Token expectWord(const char* expected) {
+  Token expectWord(const std::string& expected) {
     Token t = next();
     if (t.quoted || t.text != expected) fail(t.line, std::string("'") + expected + "'", t);
     return t;
@@ -108,13 +120,21 @@ class Tokenizer {
     return t.text;
   }
 
-  int expectInt(const char* what) {
+  // A count within [0, max]; `what` and `limit` (the bound as a phrase) are shown in a message.
+  int expectInt(const std::string& what, int max, const std::string& limit = "") {
     Token t = next();
     int v = 0;
     const auto res = std::from_chars(t.text.data(), t.text.data() + t.text.size(), v);
     if (t.quoted || t.text.empty() || res.ec != std::errc() ||
         res.ptr != t.text.data() + t.text.size() || v < 0) {
       fail(t.line, what, t);
+    }
+    if (v > max) {
+      fail(t.line,
+           what + " of at most " + std::to_string(max) +
+               (limit.empty() ? std::string() : " (" + limit + ")") +
+               ", the maximum of docs/hqp.md",
+           t);
     }
     return v;
   }
@@ -134,12 +154,12 @@ class Tokenizer {
   [[noreturn]] void fail(int line, const std::string& expected, const Token& found) const {
     fail(line, expected,
          found.text.empty() && !found.quoted ? std::string("the end of the file")
-                                             : "'" + found.text + "'");
+                                             : "'" + shown(found.text) + "'");
   }
 
   [[noreturn]] void fail(int line, const std::string& expected, const std::string& found) const {
-    throw std::runtime_error(source_ + ":" + std::to_string(line) + ": expected " + expected +
-                             ", found " + found);
+    throw std::runtime_error(shown(source_) + ":" + std::to_string(line) + ": expected " +
+                             expected + ", found " + found);
   }
 
  private:
@@ -230,17 +250,22 @@ HqpProblem readHqpProblem(std::istream& in, const std::string& source_name) {
   }
   HqpProblem problem;
   tok.expectWord("vars");
-  problem.num_vars = tok.expectInt("the number of variables");
+  problem.num_vars = tok.expectInt("the number of variables", kMaxHqpVars);
   tok.expectWord("levels");
-  const int num_levels = tok.expectInt("the number of levels");
+  const int num_levels = tok.expectInt("the number of levels", kMaxHqpLevels);
   problem.levels.resize(num_levels);
+  int eq_left = kMaxHqpEqRows, ineq_left = kMaxHqpIneqRows;  // what the totals still allow
   for (Task& t : problem.levels) {
     tok.expectWord("level");
     t.name = tok.expectString("a quoted level name");
     tok.expectWord("eq");
-    const int m = tok.expectInt("the number of equality rows");
+    const int m = tok.expectInt("a number of equality rows", eq_left,
+                                std::to_string(kMaxHqpEqRows) + " over all levels");
+    eq_left -= m;
     tok.expectWord("ineq");
-    const int l = tok.expectInt("the number of inequality rows");
+    const int l = tok.expectInt("a number of inequality rows", ineq_left,
+                                std::to_string(kMaxHqpIneqRows) + " over all levels");
+    ineq_left -= l;
     readRows(tok, "eq", m, problem.num_vars, t.A, t.b, t.row_labels_eq);
     readRows(tok, "ineq", l, problem.num_vars, t.D, t.f, t.row_labels_ineq);
   }
@@ -252,8 +277,24 @@ HqpProblem readHqpProblem(std::istream& in, const std::string& source_name) {
 }
 
 HqpProblem readHqpProblemFile(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  const fs::file_status status = fs::status(path, error);
+  if (!fs::is_regular_file(status)) {
+    const std::string found = status.type() == fs::file_type::not_found ? "no file"
+                              : fs::is_directory(status)                ? "a directory"
+                              : error                                   ? error.message()
+                                                                        : "a special file";
+    throw std::runtime_error(shown(path) + ": expected a regular HQP problem file, found " + found);
+  }
+  const std::uintmax_t bytes = fs::file_size(path, error);
+  if (error || bytes > kMaxHqpFileBytes) {
+    throw std::runtime_error(shown(path) + ": expected an HQP problem file of at most " +
+                             std::to_string(kMaxHqpFileBytes) + " bytes, found " +
+                             (error ? error.message() : std::to_string(bytes)));
+  }
   std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot open HQP problem file '" + path + "'");
+  if (!in) throw std::runtime_error("cannot open HQP problem file '" + shown(path) + "'");
   return readHqpProblem(in, path);
 }
 

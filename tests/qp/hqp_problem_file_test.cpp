@@ -192,7 +192,7 @@ TEST(HqpSolveTool, SolvesAWrittenFileLikeTheLibrary) {
   std::string message;
   while (std::fgets(buffer, sizeof(buffer), bad) != nullptr) message += buffer;
   EXPECT_EQ(WEXITSTATUS(::pclose(bad)), 2);
-  EXPECT_NE(message.find("cannot open"), std::string::npos);
+  EXPECT_EQ(message, "hqp_solve: /nonexistent.hqp: expected a regular HQP problem file, found no file\n");
 }
 
 }  // namespace
