@@ -17,13 +17,18 @@ constexpr const char* kMagic = "quadarm-hqp";
 constexpr int kVersion = 1;
 constexpr std::size_t kMaxShownChars = 40;  // of a found token in a message
 
-// A token as shown in a message: one line (control characters as '?') and cut when long.
-std::string shown(const std::string& text) {
-  std::string out;
-  for (const char c : text.substr(0, kMaxShownChars)) {
+// Text in a message on one line: control characters as '?'.
+std::string oneLine(std::string text) {
+  for (char& c : text) {
     const auto u = static_cast<unsigned char>(c);
-    out += (u < 0x20 || u == 0x7f) ? '?' : c;
+    if (u < 0x20 || u == 0x7f) c = '?';
   }
+  return text;
+}
+
+// A found token as shown in a message: one line, and cut when long.
+std::string shown(const std::string& text) {
+  const std::string out = oneLine(text.substr(0, kMaxShownChars));
   return text.size() > kMaxShownChars ? out + "..." : out;
 }
 
@@ -158,7 +163,7 @@ class Tokenizer {
   }
 
   [[noreturn]] void fail(int line, const std::string& expected, const std::string& found) const {
-    throw std::runtime_error(shown(source_) + ":" + std::to_string(line) + ": expected " +
+    throw std::runtime_error(oneLine(source_) + ":" + std::to_string(line) + ": expected " +
                              expected + ", found " + found);
   }
 
@@ -285,16 +290,16 @@ HqpProblem readHqpProblemFile(const std::string& path) {
                               : fs::is_directory(status)                ? "a directory"
                               : error                                   ? error.message()
                                                                         : "a special file";
-    throw std::runtime_error(shown(path) + ": expected a regular HQP problem file, found " + found);
+    throw std::runtime_error(oneLine(path) + ": expected a regular HQP problem file, found " + found);
   }
   const std::uintmax_t bytes = fs::file_size(path, error);
   if (error || bytes > kMaxHqpFileBytes) {
-    throw std::runtime_error(shown(path) + ": expected an HQP problem file of at most " +
+    throw std::runtime_error(oneLine(path) + ": expected an HQP problem file of at most " +
                              std::to_string(kMaxHqpFileBytes) + " bytes, found " +
                              (error ? error.message() : std::to_string(bytes)));
   }
   std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot open HQP problem file '" + shown(path) + "'");
+  if (!in) throw std::runtime_error("cannot open HQP problem file '" + oneLine(path) + "'");
   return readHqpProblem(in, path);
 }
 

@@ -88,9 +88,9 @@ TEST(CliTest, BadScenariosExitTwoWithoutOutput) {
   expectBadScenario("format_version: 1\nscene: flat\nduration_s: 1\ncolour: red\n",
                     "field 'colour': expected one of the keys");
   expectBadScenario("format_version: 1\nscene: flat\nduration_s: [1]\n",
-                    "field 'duration_s': expected a number in [0.001, 3600], found a list of 1");
+                    "field 'duration_s': expected a number in [0.002, 3600], found a list of 1");
   expectBadScenario("format_version: 1\nscene: flat\nduration_s: -4\n",
-                    "field 'duration_s': expected a number in [0.001, 3600], found '-4'");
+                    "field 'duration_s': expected a number in [0.002, 3600], found '-4'");
   expectBadScenario(
       "format_version: 1\nscene: flat\nduration_s: 1\ntimeline:\n"
       "  - {at_s: 0.1, for_s: 0.1, push: {body: tail, force_N: [1, 0, 0]}}\n",

@@ -122,7 +122,7 @@ TEST(ScenarioTest, EventNeedsExactlyOneKind) {
 
 TEST(ScenarioTest, WrongFormatVersion) {
   const std::string msg = errorOf("format_version: 2\nscene: flat\nduration_s: 1\n");
-  EXPECT_NE(msg.find("field 'format_version': expected a number in [1, 1], found '2'"),
+  EXPECT_NE(msg.find("field 'format_version': expected a whole number in [1, 1], found '2'"),
             std::string::npos)
       << msg;
 }
