@@ -11,10 +11,18 @@ endfunction()
 
 quadarm_test(model_tests SOURCES model/robot_dynamics_test.cpp model/robot_model_test.cpp LIBS quadarm_model)
 quadarm_test(sim_tests SOURCES sim/simulation_test.cpp LIBS quadarm_sim quadarm_wbc)
-quadarm_test(app_tests SOURCES app/scenario_test.cpp app/cli_test.cpp app/timeline_test.cpp LIBS quadarm_app)
+quadarm_test(app_tests SOURCES app/scenario_test.cpp app/cli_test.cpp app/cli_input_test.cpp
+                        app/timeline_test.cpp LIBS quadarm_app)
+target_compile_definitions(app_tests PRIVATE QUADARM_HQP_SOLVE="$<TARGET_FILE:hqp_solve>")
 quadarm_test(wbc_tests SOURCES wbc/stand_controller_test.cpp wbc/tasks_test.cpp
                         wbc/manipulation_controller_test.cpp LIBS quadarm_wbc quadarm_sim)
-add_dependencies(app_tests quadarm)
+add_dependencies(app_tests quadarm hqp_solve)
+
+# Issue 12: the seeded fuzz of the tools' inputs (tests/app/fuzz_test.cpp), a binary of its own
+# (CTest names FuzzTest.*; about a minute on one core).
+quadarm_test(fuzz_tests SOURCES app/fuzz_test.cpp)
+target_compile_definitions(fuzz_tests PRIVATE QUADARM_HQP_SOLVE="$<TARGET_FILE:hqp_solve>")
+add_dependencies(fuzz_tests quadarm hqp_solve)
 
 # The paper's experiments as closed-loop checks: each scenario's own `expect` block decides.
 foreach(scenario stand manip_teleop manip_reach_ground manip_reach_far)
