@@ -29,9 +29,12 @@ void checkWritable(const std::string& path) {
   // Non-throwing status: a path the system cannot resolve (too long, a symlink loop) is bad
   // input, reported like any other.
   std::error_code error;
-  if (!fs::is_directory(fs::status(dir, error))) {
+  const fs::file_status dir_status = fs::status(dir, error);
+  if (!fs::is_directory(dir_status)) {
+    const bool unresolvable = error && dir_status.type() != fs::file_type::not_found;
     throw app::InputError("--video '" + path + "': expected an existing directory '" +
-                          dir.string() + "', found " + (error ? error.message() : "none"));
+                          dir.string() + "', found " +
+                          (unresolvable ? error.message() : std::string("none")));
   }
   const fs::file_status status = fs::status(target, error);
   if (status.type() != fs::file_type::not_found) {
