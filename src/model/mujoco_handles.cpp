@@ -2,9 +2,12 @@
 
 #include <cctype>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <mutex>
 #include <set>
 #include <vector>
 
@@ -135,9 +138,31 @@ void checkReferencedFiles(const std::string& model_path) {
   }
 }
 
+// MuJoCo's default handlers print to stdout and append to MUJOCO_LOG.TXT in the working
+// directory (an output file nobody asked for); on an error they wait for Enter and exit(1), which
+// a script reads as "an expectation failed". Here a warning is one line on stderr, and an error
+// (which MuJoCo does not let its caller recover from) is an internal error: one line, exit 3, as
+// the tools' last-resort handlers report.
+void onMujocoWarning(const char* message) {
+  std::fprintf(stderr, "[mujoco] warning: %s\n", oneLine(message).c_str());
+}
+void onMujocoError(const char* message) {
+  std::fprintf(stderr, "internal error: MuJoCo: %s\n", oneLine(message).c_str());
+  std::exit(3);
+}
+
+void installMujocoHandlers() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mju_user_warning = onMujocoWarning;
+    mju_user_error = onMujocoError;
+  });
+}
+
 }  // namespace
 
 MjModelPtr loadMjcf(const std::string& path) {
+  installMujocoHandlers();
   if (const auto problem = notARegularFile(path)) {
     if (*problem == "no file") throw ModelError(oneLine(path) + ": model file not found");
     failNotRegular(oneLine(path), "model file", oneLine(path), *problem);
