@@ -23,6 +23,7 @@
 #include "quadarm/app/scenario_setup.h"
 #include "quadarm/app/teleop_input.h"
 #include "quadarm/app/timeline.h"
+#include "quadarm/model/input_file.h"
 #include "quadarm/model/robot_model.h"
 #include "quadarm/render/follow_camera.h"
 #include "quadarm/render/png_writer.h"
@@ -38,6 +39,7 @@ using quadarm::control::Mode;
 
 constexpr int kExitOk = 0;
 constexpr int kExitBadInput = 2;
+constexpr int kExitInternalError = 3;
 
 // Simulated time the loop may fall behind the wall clock before it gives up catching up (s): on a
 // slow machine the simulation then runs slower than real time instead of stalling the window.
@@ -477,6 +479,14 @@ int main(int argc, char** argv) {
     std::cerr << "quadarm-viewer: " << e.what() << "\n";
   } catch (const quadarm::render::RenderError& e) {
     std::cerr << "quadarm-viewer: " << e.what() << "\n";
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A path the system refuses (too long, a symlink loop) is bad input, as in quadarm.
+    std::cerr << "quadarm-viewer: " << e.path1().string() << ": expected a usable path, found "
+              << e.code().message() << "\n";
+  } catch (const std::exception& e) {
+    // A defect, not bad input: reported in one line with its own exit code, never an abort.
+    std::cerr << "quadarm-viewer: internal error: " << quadarm::model::oneLine(e.what()) << "\n";
+    return kExitInternalError;
   }
   return kExitBadInput;
 }
