@@ -10,6 +10,17 @@ endif()
 # Release: -O3 -DNDEBUG from CMake; -march is left out on purpose so binaries run on any x86-64 CI box.
 add_compile_options(-Wall -Wextra)
 
+# AddressSanitizer and UndefinedBehaviorSanitizer for every target of this project (compile and
+# link); .ci/run runs the test suite in such a build (build-asan/). The Debian libraries
+# (MuJoCo, yaml-cpp, Mesa) are not instrumented: ASan sees their heap use through its malloc, not
+# their out-of-bounds accesses. The tests' allocation counter then counts through the sanitizer's
+# allocator hooks instead of replacing malloc (tests/support/CMakeLists.txt).
+option(QUADARM_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(QUADARM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 # Debian 12's mujoco config lists /usr/include/libqhull_r among its include dirs: libqhull-dev
 # must be installed (the setup script does) or CMake rejects the imported target.
