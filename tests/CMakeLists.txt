@@ -9,7 +9,8 @@ function(quadarm_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-quadarm_test(model_tests SOURCES model/robot_dynamics_test.cpp model/robot_model_test.cpp LIBS quadarm_model)
+quadarm_test(model_tests SOURCES model/input_file_test.cpp model/robot_dynamics_test.cpp
+                          model/robot_model_test.cpp LIBS quadarm_model)
 quadarm_test(sim_tests SOURCES sim/simulation_test.cpp LIBS quadarm_sim quadarm_wbc)
 quadarm_test(app_tests SOURCES app/scenario_test.cpp app/cli_test.cpp app/cli_input_test.cpp
                         app/timeline_test.cpp LIBS quadarm_app)
