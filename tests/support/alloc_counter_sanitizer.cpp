@@ -4,12 +4,16 @@
 // every allocation (malloc, calloc, realloc, aligned forms, operator new, and those of the
 // uninstrumented libraries, whose malloc calls ASan intercepts), so allocationCount() counts the
 // same events and the no-allocation tests keep their meaning under the sanitizer.
-#include <sanitizer/allocator_interface.h>
-
 #include <atomic>
 #include <cstddef>
 
 #include "alloc_counter.h"
+
+// The sanitizer runtime's public interface (sanitizer/allocator_interface.h, which GCC's
+// libasan implements but Debian's GCC does not ship as a header).
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*,
+                                                                             std::size_t),
+                                                         void (*free_hook)(const volatile void*));
 
 namespace {
 
