@@ -78,7 +78,7 @@ class BadInputTest : public testing::Test {
     argv.insert(argv.end(), args.begin(), args.end());
     const ProcessResult r = runProcess(argv, kTimeout_s);
     std::string shown;
-    for (const std::string& a : args) shown += " " + a.substr(0, 80);
+    for (const std::string& a : args) shown.append(" ").append(a, 0, 80);
     SCOPED_TRACE("args:" + shown);
     EXPECT_FALSE(r.timed_out);
     EXPECT_EQ(r.signal, 0);

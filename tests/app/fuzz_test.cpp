@@ -89,8 +89,8 @@ struct Outcomes {
   }
 };
 
-// Classifies one run by the contract; exit 1 is allowed only where `allow_one` (check and
-// hqp_solve's usage errors have no "expectation failed").
+// Classifies one run by the contract. Exit 1 is a valid outcome of run (an expectation failed)
+// and of hqp_solve (not solved); `check` has no exit 1, which the scenario test flags itself.
 std::string classify(const ProcessResult& r) {
   if (r.timed_out) return "timeout";
   if (r.signal != 0) return "signal";
@@ -261,7 +261,7 @@ class FuzzTest : public testing::Test {
     const ProcessResult r = runProcess(argv, kTimeout_s, out_.string());
     std::string outcome = classify(r);
     std::string args;
-    for (const std::string& a : argv) args += " '" + a.substr(0, 60) + "'";
+    for (const std::string& a : argv) args.append(" '").append(a, 0, 60).append("'");
     if (outcome == "exit2" && !fs::is_empty(out_)) outcome = "output_left";
     if (snapshot(in_) != in_before) outcome = "input_modified";
     if (outcome.rfind("exit", 0) == 0) {
