@@ -290,7 +290,8 @@ HqpProblem readHqpProblemFile(const std::string& path) {
                               : fs::is_directory(status)                ? "a directory"
                               : error                                   ? error.message()
                                                                         : "a special file";
-    throw std::runtime_error(oneLine(path) + ": expected a regular HQP problem file, found " + found);
+    throw std::runtime_error(oneLine(path) + ": expected a regular HQP problem file, found " +
+                             found);
   }
   const std::uintmax_t bytes = fs::file_size(path, error);
   if (error || bytes > kMaxHqpFileBytes) {

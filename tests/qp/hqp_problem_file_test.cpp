@@ -192,7 +192,8 @@ TEST(HqpSolveTool, SolvesAWrittenFileLikeTheLibrary) {
   std::string message;
   while (std::fgets(buffer, sizeof(buffer), bad) != nullptr) message += buffer;
   EXPECT_EQ(WEXITSTATUS(::pclose(bad)), 2);
-  EXPECT_EQ(message, "hqp_solve: /nonexistent.hqp: expected a regular HQP problem file, found no file\n");
+  EXPECT_EQ(message,
+            "hqp_solve: /nonexistent.hqp: expected a regular HQP problem file, found no file\n");
 }
 
 }  // namespace
