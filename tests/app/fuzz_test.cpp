@@ -5,7 +5,8 @@
 // stdout (invalid input); never a signal, never a hang (each case has a timeout), never an
 // output left behind on exit 2, never an input modified. `run` must agree with `check` on the
 // same file. Each test prints its counts by outcome. The seed is fixed, so a failure reproduces;
-// QUADARM_FUZZ_SEED=N explores another sequence.
+// QUADARM_FUZZ_SEED=N explores another sequence. QUADARM_FUZZ_CLI and QUADARM_FUZZ_HQP_SOLVE
+// point the fuzz at other builds of the tools (an older one, to see what it finds there).
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
@@ -30,6 +31,13 @@ constexpr int kScenarioRunEvery = 8;  // every 8th scenario case also through `r
 constexpr int kProblemCases = 300;
 constexpr int kCommandLineCases = 200;
 constexpr double kTimeout_s = 20.0;  // the slowest valid case takes well under 1 s
+
+std::string tool(const char* env_name, const char* built) {
+  const char* env = std::getenv(env_name);
+  return env != nullptr && *env != '\0' ? env : built;
+}
+const std::string kCli = tool("QUADARM_FUZZ_CLI", QUADARM_CLI);
+const std::string kHqpSolve = tool("QUADARM_FUZZ_HQP_SOLVE", QUADARM_HQP_SOLVE);
 
 unsigned fuzzSeed() {
   const char* env = std::getenv("QUADARM_FUZZ_SEED");
@@ -312,15 +320,14 @@ TEST_F(FuzzTest, Scenarios) {
     for (int k = 0; k < mutations; ++k) text = mutate.mutateText(text, values, " \t\n:,[]{}");
     writeFile(scenario, text);
     std::string checked;
-    const ProcessResult chk =
-        runCase({QUADARM_CLI, "check", scenario.string()}, check_outcomes, &checked);
+    const ProcessResult chk = runCase({kCli, "check", scenario.string()}, check_outcomes, &checked);
     if (checked == "exit1") check_outcomes.bad("other_exit", "check exited 1");
     if (c % kScenarioRunEvery != 0) continue;
     // The same file through `run`, short: it must agree with `check`. A valid file may still be
     // refused by run for --duration (shorter than a period at a low control rate).
     std::string ran;
     const ProcessResult run =
-        runCase({QUADARM_CLI, "run", scenario.string(), "--duration", "0.02", "--metrics",
+        runCase({kCli, "run", scenario.string(), "--duration", "0.02", "--metrics",
                  (out_ / "m.json").string(), "--log", (out_ / "log.csv").string()},
                 run_outcomes, &ran);
     const bool agree = checked == "exit0"
@@ -364,7 +371,7 @@ TEST_F(FuzzTest, ProblemFiles) {
     const int mutations = 1 + mutate.below(3);
     for (int k = 0; k < mutations; ++k) text = mutate.mutateText(text, values, " \t\n");
     writeFile(problem, text);
-    runCase({QUADARM_HQP_SOLVE, problem.string()}, outcomes);
+    runCase({kHqpSolve, problem.string()}, outcomes);
   }
   outcomes.print("problem files via hqp_solve", kProblemCases);
   outcomes.expectContract();
@@ -448,7 +455,7 @@ TEST_F(FuzzTest, CommandLines) {
           if (at + 1 < int(args.size())) args.insert(args.end(), {args[at], args[at + 1]});
       }
     }
-    std::vector<std::string> argv{QUADARM_CLI};
+    std::vector<std::string> argv{kCli};
     argv.insert(argv.end(), args.begin(), args.end());
     runCase(argv, outcomes);
   }
