@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -26,10 +27,13 @@ namespace fs = std::filesystem;
 using quadarm::test::ProcessResult;
 using quadarm::test::runProcess;
 
+// Cases per test at scale 1; QUADARM_FUZZ_SCALE (e.g. 0.25) scales them, for builds where each
+// process start is slow (the sanitizer run of .ci/run).
 constexpr int kScenarioCases = 300;   // through `check`
 constexpr int kScenarioRunEvery = 8;  // every 8th scenario case also through `run`
 constexpr int kProblemCases = 300;
 constexpr int kCommandLineCases = 200;
+constexpr int kMinCases = 24;        // enough for both outcomes to occur at any scale
 constexpr double kTimeout_s = 20.0;  // the slowest valid case takes well under 1 s
 
 std::string tool(const char* env_name, const char* built) {
@@ -38,6 +42,12 @@ std::string tool(const char* env_name, const char* built) {
 }
 const std::string kCli = tool("QUADARM_FUZZ_CLI", QUADARM_CLI);
 const std::string kHqpSolve = tool("QUADARM_FUZZ_HQP_SOLVE", QUADARM_HQP_SOLVE);
+
+int scaled(int cases) {
+  const char* env = std::getenv("QUADARM_FUZZ_SCALE");
+  const double scale = env != nullptr ? std::strtod(env, nullptr) : 1.0;
+  return std::max(kMinCases, static_cast<int>(cases * (scale > 0.0 ? scale : 1.0)));
+}
 
 unsigned fuzzSeed() {
   const char* env = std::getenv("QUADARM_FUZZ_SEED");
@@ -314,7 +324,8 @@ TEST_F(FuzzTest, Scenarios) {
   Mutator mutate(fuzzSeed());
   Outcomes check_outcomes, run_outcomes;
   const fs::path scenario = in_ / "case.yaml";
-  for (int c = 0; c < kScenarioCases; ++c) {
+  const int cases = scaled(kScenarioCases);
+  for (int c = 0; c < cases; ++c) {
     std::string text = mutate.pick(seeds);
     const int mutations = 1 + mutate.below(3);
     for (int k = 0; k < mutations; ++k) text = mutate.mutateText(text, values, " \t\n:,[]{}");
@@ -339,8 +350,8 @@ TEST_F(FuzzTest, Scenarios) {
                        "check: " + shownResult(chk) + " / run: " + shownResult(run));
     }
   }
-  check_outcomes.print("scenarios via check", kScenarioCases);
-  run_outcomes.print("scenarios via run --duration 0.02", kScenarioCases / kScenarioRunEvery + 1);
+  check_outcomes.print("scenarios via check", cases);
+  run_outcomes.print("scenarios via run --duration 0.02", (cases - 1) / kScenarioRunEvery + 1);
   check_outcomes.expectContract();
   run_outcomes.expectContract();
   // Both kinds occur, or the fuzz tested only one side of the contract.
@@ -366,14 +377,15 @@ TEST_F(FuzzTest, ProblemFiles) {
   Mutator mutate(fuzzSeed() + 1);
   Outcomes outcomes;
   const fs::path problem = in_ / "case.hqp";
-  for (int c = 0; c < kProblemCases; ++c) {
+  const int cases = scaled(kProblemCases);
+  for (int c = 0; c < cases; ++c) {
     std::string text = mutate.pick(seeds);
     const int mutations = 1 + mutate.below(3);
     for (int k = 0; k < mutations; ++k) text = mutate.mutateText(text, values, " \t\n");
     writeFile(problem, text);
     runCase({kHqpSolve, problem.string()}, outcomes);
   }
-  outcomes.print("problem files via hqp_solve", kProblemCases);
+  outcomes.print("problem files via hqp_solve", cases);
   outcomes.expectContract();
   EXPECT_GT(outcomes.of("exit0") + outcomes.of("exit1"), 0);
   EXPECT_GT(outcomes.of("exit2"), 0);
@@ -436,7 +448,8 @@ TEST_F(FuzzTest, CommandLines) {
   for (const std::string& p : specialPaths()) values.push_back(p);
   Mutator mutate(fuzzSeed() + 2);
   Outcomes outcomes;
-  for (int c = 0; c < kCommandLineCases; ++c) {
+  const int cases = scaled(kCommandLineCases);
+  for (int c = 0; c < cases; ++c) {
     std::vector<std::string> args = mutate.pick(bases);
     const int mutations = 1 + mutate.below(3);
     for (int k = 0; k < mutations; ++k) {
@@ -459,7 +472,7 @@ TEST_F(FuzzTest, CommandLines) {
     argv.insert(argv.end(), args.begin(), args.end());
     runCase(argv, outcomes);
   }
-  outcomes.print("command lines via quadarm", kCommandLineCases);
+  outcomes.print("command lines via quadarm", cases);
   outcomes.expectContract();
   EXPECT_GT(outcomes.of("exit0") + outcomes.of("exit1"), 0);
   EXPECT_GT(outcomes.of("exit2"), 0);
