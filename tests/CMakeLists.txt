@@ -10,6 +10,7 @@ function(quadarm_test name)
 endfunction()
 
 quadarm_test(model_tests SOURCES model/input_file_test.cpp model/robot_dynamics_test.cpp
+                          ${CMAKE_CURRENT_SOURCE_DIR}/support/alloc_counter_test.cpp
                           model/robot_model_test.cpp LIBS quadarm_model)
 quadarm_test(sim_tests SOURCES sim/simulation_test.cpp LIBS quadarm_sim quadarm_wbc)
 quadarm_test(app_tests SOURCES app/scenario_test.cpp app/cli_test.cpp app/cli_input_test.cpp
