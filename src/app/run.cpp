@@ -6,6 +6,7 @@
 #include <ctime>
 #include <memory>
 #include <ostream>
+#include <stdexcept>
 
 #include <Eigen/Geometry>
 
@@ -84,10 +85,38 @@ std::vector<std::string> checkExpectations(const std::vector<Expectation>& expec
   return failed;
 }
 
+namespace {
+
+// What can only be checked with the scene loaded: the controller's friction coefficient may not
+// exceed the terrain's (the controller would plan forces the ground cannot give).
+void checkAgainstScene(const Scenario& scenario, const sim::Simulation& sim) {
+  if (scenario.controller.type == "wbc" &&
+      scenario.controller.wbc.friction.mu > sim.terrainFrictionMin()) {
+    throw InputError(scenario.path + ": field 'controller.wbc.friction_mu': expected at most the " +
+                     "terrain's friction coefficient " + std::to_string(sim.terrainFrictionMin()) +
+                     ", found " + std::to_string(scenario.controller.wbc.friction.mu));
+  }
+}
+
+// The scenario's simulation. Its settings were validated when the file was read, except the
+// payload's body, which only the scene's model can tell.
+std::unique_ptr<sim::Simulation> makeSimulation(const Scenario& scenario) {
+  try {
+    return std::make_unique<sim::Simulation>(scenario.scene_path, scenario.sim);
+  } catch (const std::invalid_argument&) {
+    throw InputError(scenario.path + ": field 'payload.body': expected a body of the robot, " +
+                     "found '" + scenario.sim.payload_body + "'");
+  }
+}
+
+}  // namespace
+
 void checkScenario(const Scenario& scenario) {
   const model::RobotModel robot(scenario.robot_path);
-  sim::Simulation sim(scenario.scene_path, scenario.sim);
-  addPushes(scenario, sim);
+  const std::unique_ptr<sim::Simulation> simulation = makeSimulation(scenario);
+  sim::Simulation& sim = *simulation;
+  checkAgainstScene(scenario, sim);
+  addPushes(scenario, expandTimeline(scenario.timeline, 0), sim);
   std::unique_ptr<control::Controller> controller = makeController(scenario.controller, robot);
   sim.reset(initialPose(scenario, robot), model::VectorV::Zero());
   controller->reset(sim.state());
@@ -103,13 +132,9 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
     throw InputError(error);
   }
   const model::RobotModel robot(scenario.robot_path);
-  sim::Simulation sim(scenario.scene_path, scenario.sim);
-  if (scenario.controller.type == "wbc" &&
-      scenario.controller.wbc.friction.mu > sim.terrainFrictionMin()) {
-    throw InputError(scenario.path + ": field 'controller.wbc.friction_mu': expected at most the " +
-                     "terrain's friction coefficient " + std::to_string(sim.terrainFrictionMin()) +
-                     ", found " + std::to_string(scenario.controller.wbc.friction.mu));
-  }
+  const std::unique_ptr<sim::Simulation> simulation = makeSimulation(scenario);
+  sim::Simulation& sim = *simulation;
+  checkAgainstScene(scenario, sim);
   const std::vector<TimelineEvent> events = expandTimeline(scenario.timeline, options.seed);
   addPushes(scenario, events, sim);
   std::unique_ptr<control::Controller> controller = makeController(scenario.controller, robot);
