@@ -59,8 +59,10 @@ quadarm::control::RobotState randomState(const quadarm::model::RobotModel& robot
                                            : std::numeric_limits<double>::infinity();
     std::uniform_int_distribution<int> where(0, quadarm::control::kNq + quadarm::control::kNv - 1);
     const int i = where(rng);
-    if (i < quadarm::control::kNq) s.q[i] = bad;
-    else s.v[i - quadarm::control::kNq] = bad;
+    if (i < quadarm::control::kNq)
+      s.q[i] = bad;
+    else
+      s.v[i - quadarm::control::kNq] = bad;
   }
   return s;
 }

@@ -43,6 +43,7 @@ WholeBodyCore::WholeBodyCore(const model::RobotModel& model, const CoreConfig& c
   for (const qp::Task& t : levels_) shapes.push_back(qp::shapeOf(t));
   solver_.setup(L::kSize, shapes);
   solver_.settings().qp.max_iterations = config.qp_max_iterations;
+  solver_.settings().iteration_budget = config.qp_iteration_budget;
   tracking_.num_levels = std::min<int>(levels_.size(), control::kMaxReportedLevels);
   for (int p = 0; p < tracking_.num_levels; ++p) tracking_.level_names[p] = levels_[p].name.c_str();
 }

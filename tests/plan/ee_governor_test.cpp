@@ -5,9 +5,9 @@
 
 #include <random>
 
+#include <gtest/gtest.h>
 #include <Eigen/Geometry>
 #include <Eigen/QR>
-#include <gtest/gtest.h>
 
 #include "alloc_counter.h"
 

@@ -36,6 +36,9 @@ struct CoreConfig {
   double damp_kp_Nm_rad = 150.0;
   double damp_kd_Nm_s_rad = 5.0;
   int qp_max_iterations = 200;  // per level
+  // Active-set iterations of a whole solve (HqpSettings::iteration_budget): the deterministic
+  // bound on the worst tick; past it the fallback holds the last solution (docs/hqp.md).
+  int qp_iteration_budget = 400;
   // Joints kept on their side of a kinematic singularity, inside the joint-limit level.
   std::vector<SingularBand> singular_bands = armSingularBands();
 };
