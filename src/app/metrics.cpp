@@ -25,6 +25,8 @@ const std::vector<MetricInfo>& metricCatalogue() {
       {"nonfinite_state_ticks", MetricType::Number,
        "ticks whose state had NaN/inf (safe command sent)"},
       {"qp_fallback_ticks", MetricType::Number, "ticks where the QP failed and the fallback acted"},
+      {"qp_partial_ticks", MetricType::Number,
+       "ticks where the solve stopped early below the limit levels and its point was used"},
       {"base_z_min_m", MetricType::Number,
        "lowest trunk-origin height above the terrain below it (m)"},
       {"base_drift_xy_m", MetricType::Number,
@@ -111,6 +113,7 @@ Percentiles percentiles(std::vector<double> samples) {
   };
   p.median = at(0.5);
   p.p99 = at(0.99);
+  p.p999 = at(0.999);
   p.max = samples.back();
   return p;
 }

@@ -232,6 +232,7 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
   m["torque_clipped_ticks"] = sc.torque_clipped_ticks;
   m["nonfinite_state_ticks"] = cc.nonfinite_state_ticks;
   m["qp_fallback_ticks"] = cc.qp_fallback_ticks;
+  m["qp_partial_ticks"] = cc.qp_partial_ticks;
   m["torque_saturated_ticks"] = cc.torque_saturated_ticks;
   m["friction_violation_ticks"] = cc.friction_violation_ticks;
   m["self_collision_ticks"] = sc.self_collision_ticks;

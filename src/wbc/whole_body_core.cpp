@@ -140,7 +140,21 @@ void WholeBodyCore::compute(const control::RobotState& state, const control::Ope
   // always feasible, so a violation here is a solver failure, handled like one.
   const bool finite = solver_.solution().allFinite();
   const bool friction_ok = finite && forcesKeepFriction(solver_.solution());
-  const bool solved = status == qp::HqpStatus::Solved && friction_ok;
+  // When a solve stops early (its iteration budget, a level's cap), its point is still optimal
+  // for every level above the first one it did not solve (docs/hqp.md). If that level is one of
+  // the mode's, the physics, the contacts and the joint limits all hold: the point is used, and
+  // only the mode's lower tasks wait a tick. Counted apart from the fallback.
+  int first_unsolved = -1;
+  for (std::size_t p = 0; p < solver_.diagnostics().size(); ++p) {
+    if (solver_.diagnostics()[p].status != qp::QpStatus::Solved) {
+      first_unsolved = static_cast<int>(p);
+      break;
+    }
+  }
+  const bool partial = status != qp::HqpStatus::Solved && status != qp::HqpStatus::InvalidInput &&
+                       first_unsolved >= kFirstModeLevel && friction_ok;
+  const bool solved = (status == qp::HqpStatus::Solved || partial) && friction_ok;
+  if (partial) ++counters_.qp_partial_ticks;
   bool friction_violated = status == qp::HqpStatus::Solved && finite && !friction_ok;
   if (solved) {
     y_ = solver_.solution();
@@ -175,7 +189,8 @@ void WholeBodyCore::writeDiagnostics(qp::HqpStatus status, bool solved) {
   for (int p = 0; p < tracking_.num_levels; ++p) {
     tracking_.level_slack[p] =
         std::hypot(diagnostics[p].eq_residual_norm, diagnostics[p].slack_norm);
-    if (!solved && tracking_.qp_failed_level < 0 && diagnostics[p].status != qp::QpStatus::Solved)
+    if (status != qp::HqpStatus::Solved && tracking_.qp_failed_level < 0 &&
+        diagnostics[p].status != qp::QpStatus::Solved)
       tracking_.qp_failed_level = p;
   }
 }

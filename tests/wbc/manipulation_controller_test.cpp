@@ -128,5 +128,49 @@ TEST(ManipulationControllerTest, FailedQpHoldsTheLastSolutionThenDampsToStand) {
   }
 }
 
+TEST(ManipulationControllerTest, ASolveStoppedBelowTheLimitLevelsIsUsedAndCounted) {
+  // Many budgets, from none to plenty: a solve that stops in one of the mode's levels still keeps
+  // physics, contacts and joint limits, and its point is used (eq. 11 of it, no fallback); one
+  // that stops in the core's levels falls back. Both must occur over the range.
+  control::RobotState state;
+  state.q = robot().standPose();
+  state.v[6 + control::kFirstArmJoint + 1] = 1.2;  // j2 over its speed limit: limits bind
+  state.q[2] += 0.08;  // the trunk above the safe set's height band: that level needs slack too
+  control::OperatorCommand op;
+  op.mode = control::Mode::Manipulation;
+  op.ee_twist << 0.3, 0.0, -0.3, 0.0, 0.5, 0.0;
+  int partial_seen = 0, fallback_seen = 0;
+  for (int budget = 0; budget <= 150; budget += 2) {
+    ManipulationController controller(robot(), ManipulationConfig{});
+    control::RobotState start;
+    start.q = robot().standPose();
+    controller.reset(start);
+    control::JointCommand command;
+    controller.compute(start, op, command);  // a first good solution to hold
+    controller.solverSettings().iteration_budget = budget;
+    controller.solverSettings().warm_start = false;
+    controller.compute(state, op, command);
+    const auto& c = controller.counters();
+    const control::TrackingDiagnostics& t = *controller.tracking();
+    if (c.qp_partial_ticks == 1) {
+      ++partial_seen;
+      EXPECT_GE(t.qp_failed_level, WholeBodyCore::kFirstModeLevel);
+      EXPECT_EQ(c.qp_fallback_ticks, 0);
+      EXPECT_TRUE(controller.lastSolution().isApprox(controller.hqpSolver().solution()));
+      EXPECT_LT(
+          (command.tau_ff_Nm - torquesOf(state, controller.lastSolution())).cwiseAbs().maxCoeff(),
+          1e-9);
+    } else if (c.qp_fallback_ticks == 1) {
+      ++fallback_seen;
+      EXPECT_GE(t.qp_failed_level, 0);
+      EXPECT_LT(t.qp_failed_level, WholeBodyCore::kFirstModeLevel);
+    }
+    EXPECT_EQ(c.friction_violation_ticks, 0);
+    EXPECT_EQ(c.torque_saturated_ticks, 0);
+  }
+  EXPECT_GT(partial_seen, 0);
+  EXPECT_GT(fallback_seen, 0);
+}
+
 }  // namespace
 }  // namespace quadarm::wbc

@@ -15,6 +15,9 @@ namespace quadarm::control {
 // Counters a controller reports for the run metrics.
 struct ControllerCounters {
   long qp_fallback_ticks = 0;  // ticks where the QP did not solve and the fallback acted
+  // Ticks where the solve stopped early below the controller's own limit levels: its point kept
+  // physics, contacts and joint limits and was used; only the mode's lower tasks waited.
+  long qp_partial_ticks = 0;
   long nonfinite_state_ticks =
       0;  // ticks where the state had NaN/inf and the safe command was sent
   // Ticks where the controller's own eq. (11) torque exceeded a motor limit before any clamp.
