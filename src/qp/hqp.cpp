@@ -163,6 +163,12 @@ QpStatus HqpSolver::solveHardQp(int p, const Eigen::Ref<const Eigen::VectorXd>& 
   }
   // min |y - from|^2 over from + range(Z_{p+1}), s.t. the rows of levels 0..p: identity Hessian,
   // J = Z_{p+1} (orthonormal), so rows orthogonal to the freedom count as dependent (lift 1).
+  // A QP costs its warm start even when it takes no step: with nothing left, none is started (the
+  // warm start is kept for the next solve).
+  if (budget_left_ <= 0) {
+    dg.solve_time_us += microsecondsSince(start);
+    return QpStatus::BudgetExhausted;
+  }
   const std::span<const int> warm =
       settings_.warm_start ? std::span<const int>(warm_projection_[p]) : std::span<const int>();
   const int cap = iterationCap();
@@ -170,8 +176,9 @@ QpStatus HqpSolver::solveHardQp(int p, const Eigen::Ref<const Eigen::VectorXd>& 
   QpStatus st =
       projection_.solve(formBasis(p + 1), from, empty_a_, empty_b_, d_all_.topRows(rows),
                         f_fold_.head(rows), d_norms_.head(rows), f_scale_.head(rows), 1.0, warm);
-  dg.iterations += projection_.iterations();
-  st = spend(st, projection_.iterations(), cap);
+  const bool capped = st == QpStatus::MaxIterations && cap < settings_.qp.max_iterations &&
+                      projection_.iterations() >= cap;
+  st = spend(p, st, std::max(1, projection_.iterations()), capped);
   if (st == QpStatus::Solved) {
     y_qp_ = projection_.y();
     dy = projection_.violations() + f_fold_.head(rows);
@@ -188,12 +195,10 @@ int HqpSolver::iterationCap() const {
   return std::min(settings_.qp.max_iterations, budget_left_);
 }
 
-QpStatus HqpSolver::spend(QpStatus status, int iterations, int cap) {
-  budget_left_ = std::max(0, budget_left_ - iterations);
-  if (status == QpStatus::MaxIterations && cap < settings_.qp.max_iterations && iterations >= cap) {
-    return QpStatus::BudgetExhausted;
-  }
-  return status;
+QpStatus HqpSolver::spend(int p, QpStatus status, int units, bool capped_by_budget) {
+  diagnostics_[p].iterations += units;
+  budget_left_ = std::max(0, budget_left_ - units);
+  return capped_by_budget ? QpStatus::BudgetExhausted : status;
 }
 
 QpStatus HqpSolver::solveSlackQp(int p, const Task& task,
@@ -281,8 +286,16 @@ QpStatus HqpSolver::solveSlackQp(int p, const Task& task,
   // enter): the budget bounds them.
   QpStatus st = QpStatus::Solved;
   const double tol = settings_.qp.feasibility_tolerance;
+  bool round_ran = false;  // slack_qp_ holds a round of this QP (its active set is the warm start)
   while (true) {
+    // Every round refactorises its QP, so each costs budget even without a step; with nothing left
+    // the next round is not started and sq_warm_ (the last round's active set) is kept.
+    if (budget_left_ <= 0) {
+      st = QpStatus::BudgetExhausted;
+      break;
+    }
     st = solveSlackRound(p, nz);
+    round_ran = true;
     if (st != QpStatus::Solved) break;
     const auto x = slack_qp_.x();
     const double x_norm = x.norm();
@@ -321,7 +334,9 @@ QpStatus HqpSolver::solveSlackQp(int p, const Task& task,
     // nothing, so a run of infeasible ticks converges over a few ticks even when one tick's
     // budget is too small. Capacity was reserved in setup(): no reallocation.
     warm_slack_[p].clear();
-    for (const int c : slack_qp_.activeSet()) {
+    const std::span<const int> active =
+        round_ran ? slack_qp_.activeSet() : std::span<const int>(sq_warm_);
+    for (const int c : active) {
       warm_slack_[p].push_back(c < hard_rows ? c : hard_rows + slack_rows_[c - hard_rows]);
     }
   }
@@ -366,13 +381,24 @@ QpStatus HqpSolver::solveSlackRound(int p, int nz) {
     norms(hard_rows + k) = d_norms_(row);
     scale(hard_rows + k) = sq_scale_all_(row);
   }
+  // What is left of the budget caps the steps (one unit is kept for the round's factorisation)
+  // and, separately, the proximal rounds (each a warm start on that factorisation), so a round
+  // may overrun what is left by its proximal rounds, never by more than that. The Tikhonov term
+  // keeps the slack QPs definite: the soak's slowest ticks needed no proximal round.
   slack_qp_.settings() = settings_.qp;
-  const int cap = iterationCap();
+  const int cap = std::min(settings_.qp.max_iterations, budget_left_ - 1);
+  const int round_cap = std::min(settings_.qp.max_proximal_rounds, budget_left_);
   slack_qp_.settings().max_iterations = cap;
+  slack_qp_.settings().max_proximal_rounds = round_cap;
   const QpStatus st = slack_qp_.solve(H, g, sq_a_.topLeftCorner(0, nx), sq_b_.head(0), C, d,
                                       sq_warm_, QpRowScales{norms, scale});
-  diagnostics_[p].iterations += slack_qp_.iterations();
-  return spend(st, slack_qp_.iterations(), cap);
+  const int iterations = slack_qp_.iterations();
+  const int rounds = slack_qp_.proximalRounds();
+  const bool capped = st == QpStatus::MaxIterations &&
+                      ((cap < settings_.qp.max_iterations && iterations >= cap) ||
+                       (round_cap < settings_.qp.max_proximal_rounds && rounds >= round_cap));
+  // One unit for the factorisation, one per proximal round after the first, one per step.
+  return spend(p, st, 1 + std::max(0, rounds - 1) + iterations, capped);
 }
 
 void HqpSolver::chainPoint(int p, Eigen::Ref<Eigen::VectorXd> y) {

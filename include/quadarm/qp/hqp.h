@@ -76,10 +76,12 @@ struct LevelDiagnostics {
   int free_dims_before = 0;       // columns of Z entering the level
   int rank = 0;                   // rank of A Z: dimensions this level fixed
   int active_inequalities = 0;    // own rows at their (folded) bound at the returned solution
-  int iterations = 0;             // active-set changes of the QPs solved for this level
-  int slack_rows = 0;             // rows given a slack variable in the slack QP (0 if none)
-  double solve_time_us = 0.0;     // wall time spent on this level (factorisation, steps, QPs)
-  bool used_slack_qp = false;     // the hard problem was infeasible; the slack QP was solved
+  // Budget units spent on this level: its active-set changes, and one per QP factorised (a hard
+  // QP, a slack round, a proximal round after the first) even when it takes no step.
+  int iterations = 0;
+  int slack_rows = 0;          // rows given a slack variable in the slack QP (0 if none)
+  double solve_time_us = 0.0;  // wall time spent on this level (factorisation, steps, QPs)
+  bool used_slack_qp = false;  // the hard problem was infeasible; the slack QP was solved
 };
 
 class HqpSolver {
@@ -125,10 +127,12 @@ class HqpSolver {
   // Builds the slack QP of the current slack set from the reduced rows (sq_cz_, sq_dz_) and the
   // reduced objective (sq_hz_, sq_gz_) and solves it from the compact warm start sq_warm_.
   QpStatus solveSlackRound(int p, int nz);
-  // The per-QP iteration cap left by the budget, and the book-keeping after a QP: a QP stopped
-  // by a cap that was the budget's reports BudgetExhausted rather than MaxIterations.
+  // The per-QP iteration cap left by the budget, and the book-keeping after a QP of level p: it
+  // costs `units` of the budget (its steps, and at least one for its factorisation and warm
+  // start), and a QP stopped by a cap that was the budget's reports BudgetExhausted rather than
+  // MaxIterations.
   int iterationCap() const;
-  QpStatus spend(QpStatus status, int iterations, int cap);
+  QpStatus spend(int p, QpStatus status, int units, bool capped_by_budget);
   // The least-squares point of level p: y_base_ + Q coords_ (steps of the levels up to p).
   void chainPoint(int p, Eigen::Ref<Eigen::VectorXd> y);
   // f <- max(f, D y) for the rows of levels 0..p; the excess on level p's rows is its w*.
