@@ -55,11 +55,13 @@ TEST(EeGovernorTest, SpeedIsScaledToTheJointLimitsOfTheLeastNormRates) {
     limit << Eigen::Vector3d::Constant(f.limits.torso_speed_m_s),
         Eigen::Vector3d::Constant(f.limits.torso_rate_rad_s), f.in.arm_speed_limit_rad_s;
     const Eigen::MatrixXd JW = f.in.J * limit.asDiagonal();
-    const Eigen::VectorXd u = JW.completeOrthogonalDecomposition().solve(
-        Eigen::VectorXd(gov.speedScale() * f.in.twist_cmd));
-    const double usage = u.cwiseAbs().maxCoeff();  // |x_i| / limit_i with x = W^(1/2) u
-    EXPECT_LE(usage, f.limits.speed_margin + 1e-9);
-    if (gov.speedScale() < 1.0) EXPECT_NEAR(usage, f.limits.speed_margin, 1e-9);
+    const auto pinv = JW.completeOrthogonalDecomposition();
+    // |x_i| / limit_i with x = W^(1/2) u, for the operator's twist and for the governed one.
+    const double asked = pinv.solve(Eigen::VectorXd(f.in.twist_cmd)).cwiseAbs().maxCoeff();
+    const double usage =
+        pinv.solve(Eigen::VectorXd(gov.speedScale() * f.in.twist_cmd)).cwiseAbs().maxCoeff();
+    // Scaled to exactly the margin when it asked for more, untouched otherwise.
+    EXPECT_NEAR(usage, std::min(asked, f.limits.speed_margin), 1e-9);
   }
 }
 
