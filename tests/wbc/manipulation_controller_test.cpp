@@ -152,19 +152,19 @@ TEST(ManipulationControllerTest, ASolveStoppedBelowTheLimitLevelsIsUsedAndCounte
     controller.compute(state, op, command);
     const auto& c = controller.counters();
     const control::TrackingDiagnostics& t = *controller.tracking();
-    if (c.qp_partial_ticks == 1) {
-      ++partial_seen;
-      EXPECT_GE(t.qp_failed_level, WholeBodyCore::kFirstModeLevel);
-      EXPECT_EQ(c.qp_fallback_ticks, 0);
-      EXPECT_TRUE(controller.lastSolution().isApprox(controller.hqpSolver().solution()));
-      EXPECT_LT(
-          (command.tau_ff_Nm - torquesOf(state, controller.lastSolution())).cwiseAbs().maxCoeff(),
-          1e-9);
-    } else if (c.qp_fallback_ticks == 1) {
-      ++fallback_seen;
-      EXPECT_GE(t.qp_failed_level, 0);
-      EXPECT_LT(t.qp_failed_level, WholeBodyCore::kFirstModeLevel);
-    }
+    const bool partial = c.qp_partial_ticks == 1, fell_back = c.qp_fallback_ticks == 1;
+    partial_seen += partial;
+    fallback_seen += fell_back;
+    // Never both; a partial tick stopped in a mode level and used the solver's point (eq. 11 of
+    // it); a fallback tick stopped in a core level.
+    EXPECT_FALSE(partial && fell_back);
+    EXPECT_TRUE(!partial || t.qp_failed_level >= WholeBodyCore::kFirstModeLevel);
+    EXPECT_TRUE(!partial || controller.lastSolution().isApprox(controller.hqpSolver().solution()));
+    const double eq11_error =
+        (command.tau_ff_Nm - torquesOf(state, controller.lastSolution())).cwiseAbs().maxCoeff();
+    EXPECT_TRUE(!partial || eq11_error < 1e-9) << eq11_error;
+    EXPECT_TRUE(!fell_back ||
+                (t.qp_failed_level >= 0 && t.qp_failed_level < WholeBodyCore::kFirstModeLevel));
     EXPECT_EQ(c.friction_violation_ticks, 0);
     EXPECT_EQ(c.torque_saturated_ticks, 0);
   }
