@@ -15,8 +15,6 @@
 #include <random>
 #include <vector>
 
-#include <time.h>
-
 #include <CLI/CLI.hpp>
 #include <Eigen/Geometry>
 
@@ -67,13 +65,6 @@ quadarm::control::RobotState randomState(const quadarm::model::RobotModel& robot
   return s;
 }
 
-// This thread's CPU time (us).
-double threadCpu_us() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec * 1e6 + ts.tv_nsec * 1e-3;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -111,9 +102,9 @@ int main(int argc, char** argv) {
           controller.reset(start);
         }
         const quadarm::test::AllocationScope scope;
-        const double cpu0_us = threadCpu_us();
+        const double cpu0_us = quadarm::app::threadCpuTime_us();
         controller.compute(state, op, command);
-        tick_cpu_us.push_back(threadCpu_us() - cpu0_us);
+        tick_cpu_us.push_back(quadarm::app::threadCpuTime_us() - cpu0_us);
         c.allocations += static_cast<long>(scope.allocations());
       } catch (const std::exception&) {
         ++c.exceptions;

@@ -18,9 +18,7 @@ constexpr double kPositionTolerance_rad = 1e-9;
 
 LimitMetrics::LimitMetrics(const model::RobotModel& robot, std::vector<double> push_starts_s,
                            const LimitMetricsSettings& settings)
-    : robot_(robot), push_starts_s_(std::move(push_starts_s)), settings_(settings) {
-  foot_sites_.fill(-1);
-}
+    : robot_(robot), push_starts_s_(std::move(push_starts_s)), settings_(settings) {}
 
 bool LimitMetrics::inPushWindow(double t_s) const {
   for (double start : push_starts_s_) {
@@ -66,23 +64,12 @@ const LimitTick& LimitMetrics::update(const sim::Simulation& sim, const control:
   stance_prev_ = stance;
   have_prev_ = true;
 
-  // Sliding path of each foot while it touches the ground: the velocity of the foot's material
-  // point at the bottom of the sphere (centre velocity + w x (-r z)); a rolling foot does not
-  // slide.
-  const mjData& d = sim.mjdata();
-  if (foot_sites_[0] < 0) {  // the scene's ids, not the controller model's
-    for (int f = 0; f < kNumFeet; ++f) {
-      const std::string name = std::string(model::kFootNames[f]) + "_foot";
-      foot_sites_[f] = mj_name2id(&sim.mjmodel(), mjOBJ_SITE, name.c_str());
-    }
-  }
-  const Eigen::Vector3d down(0.0, 0.0, -robot_.footRadius_m());
+  // Sliding path of each foot while it touches the ground (Simulation::footSlideVelocity: a
+  // rolling foot does not slide).
   for (int f = 0; f < kNumFeet; ++f) {
-    if (!sim.footInContact(f)) continue;
-    mjtNum vel[6];  // [angular; linear] at the site, world axes
-    mj_objectVelocity(&sim.mjmodel(), &d, mjOBJ_SITE, foot_sites_[f], vel, 0);
-    const Eigen::Vector3d w(vel), v(vel + 3);
-    slip_path_m_[f] += (v + w.cross(down)).head<2>().norm() * sim.controlPeriod_s();
+    if (sim.footInContact(f)) {
+      slip_path_m_[f] += sim.footSlideVelocity(f).norm() * sim.controlPeriod_s();
+    }
   }
 
   if (tracking != nullptr) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ctime>
 
 namespace quadarm::app {
 
@@ -116,6 +117,12 @@ Percentiles percentiles(std::vector<double> samples) {
   p.p999 = at(0.999);
   p.max = samples.back();
   return p;
+}
+
+double threadCpuTime_us() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e6 + ts.tv_nsec * 1e-3;
 }
 
 }  // namespace quadarm::app

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <ctime>
 #include <memory>
 #include <ostream>
 #include <stdexcept>
@@ -29,13 +28,6 @@ constexpr double kProgressEvery_s = 2.0;  // wall-clock seconds between progress
 
 double seconds(Clock::duration d) {
   return std::chrono::duration<double>(d).count();
-}
-
-// This thread's CPU time (us): what the controller itself cost, whatever else the machine runs.
-double threadCpu_us() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec * 1e6 + ts.tv_nsec * 1e-3;
 }
 
 // Tilt of the trunk from upright: the angle between its z axis and world z (rad).
@@ -172,11 +164,11 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
   for (long k = 0; k < ticks; ++k) {
     const control::RobotState state = sim.state();
     const control::OperatorCommand& op = timeline.at(state.t_s);
-    const double cpu0_us = threadCpu_us();
+    const double cpu0_us = threadCpuTime_us();
     const Clock::time_point t0 = Clock::now();
     controller->compute(state, op, command);
     tick_us.push_back(seconds(Clock::now() - t0) * 1e6);
-    tick_cpu_us.push_back(threadCpu_us() - cpu0_us);
+    tick_cpu_us.push_back(threadCpuTime_us() - cpu0_us);
     const LimitTick& limit_tick = limit_metrics.update(sim, state, command, controller->tracking());
     if (const control::TrackingDiagnostics* tracking = controller->tracking()) {
       if (!tracking_metrics) {

@@ -174,14 +174,17 @@ TimelineEvent readEvent(const YamlReader& in, const YAML::Node& node, const std:
       out.max_angular_rad_s =
           in.number(r["max_angular_rad_s"], f + ".max_angular_rad_s", 0.0, kMaxAngularSpeed_rad_s);
     }
-    if (r["hold_s"]) {
-      const Eigen::Vector2d hold = in.vector<2>(r["hold_s"], f + ".hold_s", 0.01, kMaxDuration_s);
-      if (hold[0] > hold[1])
-        in.fail(r["hold_s"], f + ".hold_s", "[min, max] with min <= max",
-                YamlReader::describe(r["hold_s"]));
-      out.hold_min_s = hold[0];
-      out.hold_max_s = hold[1];
-    }
+    // An interval [min, max] (s) with min <= max, each within [lo, kMaxDuration_s].
+    const auto range = [&](const char* key, double lo, double& min_s, double& max_s) {
+      if (!r[key]) return;
+      const Eigen::Vector2d v = in.vector<2>(r[key], f + "." + key, lo, kMaxDuration_s);
+      if (v[0] > v[1]) {
+        in.fail(r[key], f + "." + key, "[min, max] with min <= max", YamlReader::describe(r[key]));
+      }
+      min_s = v[0];
+      max_s = v[1];
+    };
+    range("hold_s", 0.01, out.hold_min_s, out.hold_max_s);
     if (r["push_force_N"]) {
       out.push_force_N = in.number(r["push_force_N"], f + ".push_force_N", 0.0, kMaxPushForce_N);
     }
@@ -190,15 +193,7 @@ TimelineEvent readEvent(const YamlReader& in, const YAML::Node& node, const std:
           in.number(r["push_trunk_force_N"], f + ".push_trunk_force_N", 0.0, kMaxPushForce_N);
     }
     if (r["push_s"]) out.push_s = in.number(r["push_s"], f + ".push_s", 0.001, 10.0);
-    if (r["push_every_s"]) {
-      const Eigen::Vector2d every =
-          in.vector<2>(r["push_every_s"], f + ".push_every_s", 0.05, kMaxDuration_s);
-      if (every[0] > every[1])
-        in.fail(r["push_every_s"], f + ".push_every_s", "[min, max] with min <= max",
-                YamlReader::describe(r["push_every_s"]));
-      out.push_every_min_s = every[0];
-      out.push_every_max_s = every[1];
-    }
+    range("push_every_s", 0.05, out.push_every_min_s, out.push_every_max_s);
   }
   if (kinds != 1) {
     in.fail(node, field, "exactly one of ee_twist, base_velocity, mode, push, random_teleop",

@@ -24,21 +24,15 @@ plan::ArmIkSettings reachSettings() {
 
 }  // namespace
 
-TrackingMetrics::TrackingMetrics(const model::RobotModel& robot)
-    : robot_(robot), ik_(robot, reachSettings()) {}
+TrackingMetrics::TrackingMetrics(const model::RobotModel& robot) : ik_(robot, reachSettings()) {}
 
 void TrackingMetrics::start(const sim::Simulation& sim,
                             const control::TrackingDiagnostics& tracking) {
-  const mjModel& m = sim.mjmodel();
   const mjData& d = sim.mjdata();
   for (int i = 0; i < control::kNq; ++i) q_start_[i] = d.qpos[i];
   ee_start_ = tracking.ee_pos_m;
   base_start_ = tracking.base_pos_m;
-  for (int f = 0; f < control::kNumFeet; ++f) {
-    const std::string name = std::string(model::kFootNames[f]) + "_foot";
-    foot_sites_[f] = mj_name2id(&m, mjOBJ_SITE, name.c_str());
-    slide_[f].setZero();
-  }
+  for (Eigen::Vector2d& slide : slide_) slide.setZero();
 }
 
 void TrackingMetrics::update(const sim::Simulation& sim, const control::TrackingDiagnostics& t) {
@@ -63,16 +57,9 @@ void TrackingMetrics::update(const sim::Simulation& sim, const control::Tracking
                                            (t.base_pos_m - base_start_).dot(toward.normalized()));
     }
   }
-  // Sliding, not rolling: the velocity of the foot's material point at the bottom of the sphere
-  // (centre velocity + w x (-r z)), integrated over the control period. A foot that rolls as the
-  // shank turns moves its centre by r * angle without sliding at all.
-  const mjData& d = sim.mjdata();
-  const Eigen::Vector3d down(0.0, 0.0, -robot_.footRadius_m());
+  // Sliding, not rolling (Simulation::footSlideVelocity), integrated over the control period.
   for (int f = 0; f < control::kNumFeet; ++f) {
-    mjtNum vel[6];  // [angular; linear] at the site, world axes
-    mj_objectVelocity(&sim.mjmodel(), &d, mjOBJ_SITE, foot_sites_[f], vel, 0);
-    const Eigen::Vector3d w(vel), v(vel + 3);
-    slide_[f] += (v + w.cross(down)).head<2>() * sim.controlPeriod_s();
+    slide_[f] += sim.footSlideVelocity(f) * sim.controlPeriod_s();
     foot_slip_max_ = std::max(foot_slip_max_, slide_[f].norm());
   }
 }

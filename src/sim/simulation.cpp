@@ -6,6 +6,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include <Eigen/Geometry>
+
 namespace quadarm::sim {
 namespace {
 
@@ -115,6 +117,15 @@ bool Simulation::footInContact(int foot) const {
     if (c.geom1 == geom || c.geom2 == geom) return true;
   }
   return false;
+}
+
+Eigen::Vector2d Simulation::footSlideVelocity(int foot) const {
+  const int geom = foot_geoms_[foot];
+  mjtNum vel[6];  // [angular; linear] at the sphere's centre, world axes
+  mj_objectVelocity(model_.get(), data_.get(), mjOBJ_GEOM, geom, vel, 0);
+  const Eigen::Vector3d w(vel), v(vel + 3);
+  const Eigen::Vector3d down(0.0, 0.0, -model_->geom_size[3 * geom]);
+  return (v + w.cross(down)).head<2>();
 }
 
 double Simulation::terrainFrictionMin() const {

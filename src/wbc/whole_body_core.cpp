@@ -172,10 +172,10 @@ void WholeBodyCore::compute(const control::RobotState& state, const control::Ope
     }
   }
   if (friction_violated) ++counters_.friction_violation_ticks;
-  writeDiagnostics(status, solved);
+  writeDiagnostics(status, solved, first_unsolved);
 }
 
-void WholeBodyCore::writeDiagnostics(qp::HqpStatus status, bool solved) {
+void WholeBodyCore::writeDiagnostics(qp::HqpStatus status, bool solved, int first_unsolved) {
   stack_.writeTracking(tracking_);
   for (int f = 0; f < kNumFeet; ++f) {
     tracking_.foot_pos_m[f] = dyn_.foot_pos_m[f];
@@ -184,14 +184,11 @@ void WholeBodyCore::writeDiagnostics(qp::HqpStatus status, bool solved) {
   }
   tracking_.qp_solved = solved;
   tracking_.qp_status = qp::toString(status);
-  tracking_.qp_failed_level = -1;
+  tracking_.qp_failed_level = first_unsolved;
   const auto& diagnostics = solver_.diagnostics();
   for (int p = 0; p < tracking_.num_levels; ++p) {
     tracking_.level_slack[p] =
         std::hypot(diagnostics[p].eq_residual_norm, diagnostics[p].slack_norm);
-    if (status != qp::HqpStatus::Solved && tracking_.qp_failed_level < 0 &&
-        diagnostics[p].status != qp::QpStatus::Solved)
-      tracking_.qp_failed_level = p;
   }
 }
 

@@ -62,7 +62,6 @@ class LimitMetrics {
   bool have_prev_ = false;
   control::JointCommand::JointVector tau_prev_ = control::JointCommand::JointVector::Zero();
   std::array<bool, control::kNumFeet> stance_prev_{true, true, true, true};
-  std::array<int, control::kNumFeet> foot_sites_{};
   std::array<double, control::kNumFeet> slip_path_m_{};
   std::array<std::string, control::kMaxReportedLevels> level_names_;
   std::array<double, control::kMaxReportedLevels> slack_max_{};

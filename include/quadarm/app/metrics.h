@@ -35,4 +35,8 @@ struct Percentiles {
 };
 Percentiles percentiles(std::vector<double> samples);
 
+// This thread's CPU time (us): what a piece of code cost, whatever else the machine runs (a
+// preempted thread's wait is not counted, as far as the kernel can tell).
+double threadCpuTime_us();
+
 }  // namespace quadarm::app

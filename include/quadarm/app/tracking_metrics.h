@@ -25,12 +25,10 @@ class TrackingMetrics {
   void write(Metrics& metrics) const;
 
  private:
-  const model::RobotModel& robot_;
   plan::ArmIk ik_;
   Eigen::Matrix<double, control::kNq, 1> q_start_;  // configuration when manipulation began
   Eigen::Vector3d ee_start_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d base_start_ = Eigen::Vector3d::Zero();
-  std::array<int, control::kNumFeet> foot_sites_{};
   std::array<Eigen::Vector2d, control::kNumFeet> slide_{};  // accumulated sliding, world x-y (m)
 
   long ticks_ = 0;

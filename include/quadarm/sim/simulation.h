@@ -72,6 +72,9 @@ class Simulation {
   double terrainHeightBelow(const Eigen::Vector3d& point) const;
   // True when the foot's geom (FL, FR, HL, HR) touches the terrain now.
   bool footInContact(int foot) const;
+  // Horizontal sliding velocity of the foot's material point at the bottom of its sphere (world,
+  // m/s): centre velocity + w x (-r z). A foot that rolls as the shank turns does not slide.
+  Eigen::Vector2d footSlideVelocity(int foot) const;
   // The smallest friction coefficient of any terrain geom (what the controller's mu may not
   // exceed: terrain geoms have priority, so contacts take their friction).
   double terrainFrictionMin() const;

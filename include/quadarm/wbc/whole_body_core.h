@@ -101,7 +101,8 @@ class WholeBodyCore {
   void dampToStand(const control::RobotState& state, control::JointCommand& command) const;
   // True when y keeps the friction pyramids, the normal bounds and the swing pins.
   bool forcesKeepFriction(const VectorY& y) const;
-  void writeDiagnostics(qp::HqpStatus status, bool solved);
+  // first_unsolved: the first level whose status is not Solved, -1 when all are.
+  void writeDiagnostics(qp::HqpStatus status, bool solved, int first_unsolved);
 
   const model::RobotModel& model_;
   CoreConfig config_;
