@@ -81,13 +81,30 @@ void readWbc(const YamlReader& in, const YAML::Node& node, wbc::ManipulationConf
   }
 }
 
+void readTrot(const YamlReader& in, const YAML::Node& node, wbc::TrotConfig& out) {
+  const std::string f = "controller.trot";
+  in.requireMap(node, f, {"period_s", "duty_factor", "swing_height_m", "contact_ramp_ticks"});
+  if (node["period_s"]) out.gait.period_s = in.number(node["period_s"], f + ".period_s", 0.2, 2.0);
+  if (node["duty_factor"]) {
+    out.gait.duty_factor = in.number(node["duty_factor"], f + ".duty_factor", 0.5, 0.9);
+  }
+  if (node["swing_height_m"]) {
+    out.swing.swing_height_m = in.number(node["swing_height_m"], f + ".swing_height_m", 0.0, 0.3);
+  }
+  if (node["contact_ramp_ticks"]) {
+    out.gait.contact_ramp_ticks =
+        static_cast<int>(in.integer(node["contact_ramp_ticks"], f + ".contact_ramp_ticks", 0, 100));
+  }
+}
+
 void readController(const YamlReader& in, const YAML::Node& node, ControllerConfig& out) {
-  in.requireMap(node, "controller", {"type", "stand_pd", "wbc"});
+  in.requireMap(node, "controller", {"type", "stand_pd", "wbc", "trot"});
   if (node["type"]) {
     const int type = in.choice(node["type"], "controller.type", {"stand_pd", "wbc"});
     out.type = type == 0 ? "stand_pd" : "wbc";
   }
   if (node["wbc"]) readWbc(in, node["wbc"], out.wbc);
+  if (node["trot"]) readTrot(in, node["trot"], out.trot);
   if (const YAML::Node g = node["stand_pd"]) {
     in.requireMap(g, "controller.stand_pd",
                   {"kp_leg_Nm_rad", "kd_leg_Nm_s_rad", "kp_arm_Nm_rad", "kd_arm_Nm_s_rad"});
@@ -321,10 +338,26 @@ Scenario loadScenario(const std::string& path) {
   }
   if (root["controller"]) readController(in, root["controller"], s.controller);
   s.controller.wbc.control_dt_s = 1.0 / s.sim.control_rate_hz;
-  if (s.controller.type == "wbc" && s.initial_mode != control::Mode::Manipulation) {
+  // The core's settings read from controller.wbc (friction, limits, solver) hold for both modes;
+  // the trot keeps its own choice of force continuity (TrotConfig).
+  const bool trot_force_continuity = s.controller.trot.force_continuity;
+  static_cast<wbc::CoreConfig&>(s.controller.trot) =
+      static_cast<const wbc::CoreConfig&>(s.controller.wbc);
+  s.controller.trot.force_continuity = trot_force_continuity;
+  s.controller.trot.gait.control_period_s = s.controller.wbc.control_dt_s;
+  s.controller.mode = s.initial_mode;
+  if (s.controller.type == "wbc" && s.initial_mode == control::Mode::Stand) {
     in.fail(root["initial"] ? root["initial"] : root, "initial.mode",
-            "manipulation (the only whole-body controller mode so far)",
+            "manipulation or locomanipulation (the whole-body controller's modes)",
             std::string("'") + control::toString(s.initial_mode) + "'");
+  }
+  if (s.controller.type == "wbc" && s.initial_mode == control::Mode::LocoManipulation) {
+    try {
+      const plan::GaitSchedule check(s.controller.trot.gait);
+    } catch (const std::invalid_argument& e) {
+      in.fail(root["controller"] ? root["controller"] : root, "controller.trot",
+              "a valid trot schedule", e.what());
+    }
   }
 
   if (const YAML::Node timeline = root["timeline"]) {

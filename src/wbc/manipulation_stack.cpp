@@ -54,7 +54,8 @@ void ManipulationStack::reset(const model::RobotDynamics& dyn, const model::Vect
   base_R_ = dyn.base_R;
 }
 
-void ManipulationStack::updateContacts(const model::RobotDynamics&, Contacts& contacts) {
+void ManipulationStack::updateContacts(const model::RobotDynamics&, const control::OperatorCommand&,
+                                       Contacts& contacts) {
   contacts = Contacts{};  // four feet on flat ground
 }
 

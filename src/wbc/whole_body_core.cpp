@@ -128,12 +128,18 @@ void WholeBodyCore::compute(const control::RobotState& state, const control::Ope
   if (guardNonFiniteState(state, counters_, command)) return;
   const model::VectorQ q = model::withUnitQuaternion(state.q);
   dyn_.update(q, state.v);
-  stack_.updateContacts(dyn_, contacts_);
+  stack_.updateContacts(dyn_, op, contacts_);
   buildCoreLevels(q, state.v);
   const TickContext tick{
       dyn_, q, state.v, op, contacts_, config_.control_dt_s, failures_in_a_row_ > 0};
   stack_.updateLevels(tick, std::span<qp::Task>(levels_).subspan(kFirstModeLevel, mode_levels_));
   updateRegularisationTask(config_.regularisation, q, state.v, posture_, levels_.back());
+  if (config_.force_continuity && have_solution_) {
+    for (int f = 0; f < kNumFeet; ++f) {
+      levels_.back().b.segment<3>(L::forceStart(f)) =
+          config_.regularisation.force * L::force(y_, f);
+    }
+  }
 
   const qp::HqpStatus status = solver_.solve(levels_);
   // A solution is used only if it is finite and keeps the friction model: the physics level is

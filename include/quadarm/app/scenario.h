@@ -12,6 +12,7 @@
 #include "quadarm/sim/simulation.h"
 #include "quadarm/wbc/manipulation_controller.h"
 #include "quadarm/wbc/stand_controller.h"
+#include "quadarm/wbc/trot_stack.h"
 
 namespace quadarm::app {
 
@@ -57,6 +58,11 @@ struct ControllerConfig {
   std::string type = "stand_pd";  // stand_pd | wbc
   wbc::StandGains stand;
   wbc::ManipulationConfig wbc;  // the whole-body controller (manipulation mode)
+  // The whole-body controller trotting (loco-manipulation mode). Its core part (friction, limits,
+  // solver) is the one read into `wbc`; its gait from controller.trot.
+  wbc::TrotConfig trot;
+  // The mode the run starts in: picks the whole-body controller's stack.
+  control::Mode mode = control::Mode::Manipulation;
 };
 
 struct Scenario {

@@ -37,7 +37,8 @@ class ManipulationStack final : public TaskStack {
   ManipulationStack(const model::RobotModel& model, const ManipulationConfig& config);
   std::vector<qp::Task> makeLevels() const override;
   void reset(const model::RobotDynamics& dyn, const model::VectorQ& q) override;
-  void updateContacts(const model::RobotDynamics& dyn, Contacts& contacts) override;
+  void updateContacts(const model::RobotDynamics& dyn, const control::OperatorCommand& op,
+                      Contacts& contacts) override;
   void updateLevels(const TickContext& tick, std::span<qp::Task> levels) override;
   void writeTracking(control::TrackingDiagnostics& tracking) const override;
 

@@ -39,6 +39,11 @@ struct CoreConfig {
   // Active-set iterations of a whole solve (HqpSettings::iteration_budget): the deterministic
   // bound on the worst tick; past it the fallback holds the last solution (docs/hqp.md).
   int qp_iteration_budget = 400;
+  // The regularisation pulls the contact forces toward the last tick's instead of toward zero:
+  // where the tasks leave the distribution of the forces free (more feet than a task needs, as
+  // around a trot's touchdowns), it then changes smoothly rather than jumping with the contact
+  // set (measured on a trot: torque steps above 10 % of a limit from 26 a run to 0).
+  bool force_continuity = false;
   // Joints kept on their side of a kinematic singularity, inside the joint-limit level.
   std::vector<SingularBand> singular_bands = armSingularBands();
 };
@@ -63,8 +68,9 @@ class TaskStack {
   virtual std::vector<qp::Task> makeLevels() const = 0;
   // At the measured state (dyn already updated there).
   virtual void reset(const model::RobotDynamics& dyn, const model::VectorQ& q) = 0;
-  // The contact schedule of this tick.
-  virtual void updateContacts(const model::RobotDynamics& dyn, Contacts& contacts) = 0;
+  // The contact schedule of this tick (a gait advances here, once per tick, before the levels).
+  virtual void updateContacts(const model::RobotDynamics& dyn, const control::OperatorCommand& op,
+                              Contacts& contacts) = 0;
   // Writes the references and the rows of the mode's levels. Allocates nothing.
   virtual void updateLevels(const TickContext& tick, std::span<qp::Task> levels) = 0;
   // The mode's references and measurements for the diagnostics.

@@ -1,0 +1,96 @@
+#pragma once
+// The trotting stack (paper section 3.2, Table 2), on the whole-body core's levels:
+//   safe_set:        the trunk in a height band and within a tilt limit (on two feet the CoM
+//                    cannot stay over a support polygon; standing on four it must, as in
+//                    manipulation mode);
+//   swing_feet_arm:  swing feet on their trajectories (22), and the arm held at its joint angles
+//                    by joint PD as accelerations (the next issue replaces the hold by PD over IK);
+//   base_orientation (23): roll and pitch level, yaw integrated from the command;
+//   momentum (24-26): the CoM follows the LIP MPC's reference, angular momentum damped.
+// The gait (plan/gait.h) gives the contact schedule; its ramps scale each foot's normal-force
+// bound around touchdown and lift-off. The LIP MPC (plan/lip_mpc.h) replans at the start of the
+// trot and at every touchdown from the measured CoM, and gives the footholds of the next swing
+// pair; between replans its CoM reference is the LIP from the measured state, so the momentum
+// task's gains act on the error between the plan and the measured CoM. Standing (four feet, the
+// gait stopped) is the same stack with the CoM reference settling over the support polygon's
+// centre. See docs/wbc.md, "Trotting".
+#include <array>
+#include <vector>
+
+#include "quadarm/plan/gait.h"
+#include "quadarm/plan/lip_mpc.h"
+#include "quadarm/plan/swing_trajectory.h"
+#include "quadarm/wbc/loco_tasks.h"
+#include "quadarm/wbc/whole_body_core.h"
+
+namespace quadarm::wbc {
+
+struct TrotConfig : CoreConfig {
+  TrotConfig();  // the core's force_continuity on (see CoreConfig)
+  // Period 0.6 s; duty 0.6 so that the two pairs overlap by 30 ticks, longer than the 20-tick
+  // contact ramps (at duty 0.5 one pair would ramp down while the other is still in the air).
+  // 20 ticks: the force bound rises by 15 N a tick; with 10 ticks a landing foot's force, which
+  // follows its bound, stepped the leg's torques by up to 15 % of their limits each tick.
+  plan::GaitParams gait{0.6, 0.6, {0.0, 0.5, 0.5, 0.0}, 0.002, 20};
+  plan::LipMpcParams mpc;             // step_duration_s is set to half the gait period
+  bool com_height_from_stand = true;  // h = the measured CoM height above the feet at reset
+  // Lands exactly at the foothold (the stance feet's contact height): aiming below it pressed a
+  // foot into the ground before its scheduled touchdown, with a force the controller did not
+  // know, which it then took over in one tick.
+  plan::SwingParams swing{0.08, 0.0};
+  PointGains swing_gains{350.0, 37.0};
+  PoseGains orientation_gains{0.0, 0.0, 400.0, 40.0};
+  MomentumGains momentum_gains;
+  PointGains arm_gains{400.0, 40.0};
+  SafeSetParams safe_set{0.30, 0.47, 0.35, 0.05, 0.10};
+  // A base velocity command below these norms counts as zero (m/s, rad/s).
+  double walk_threshold_m_s = 1e-3;
+  double walk_threshold_rad_s = 1e-3;
+  // After the command ends the gait keeps stepping while the CoM moves faster than this (m/s):
+  // stopping on four feet with the CoM still moving is what tips a trot over (docs/planning.md).
+  double stop_speed_m_s = 0.05;
+  // Standing, the CoM reference settles over the support polygon's centre, critically damped.
+  double stand_settle_rad_s = 4.0;
+};
+
+class TrotStack final : public TaskStack {
+ public:
+  TrotStack(const model::RobotModel& model, const TrotConfig& config);
+  std::vector<qp::Task> makeLevels() const override;
+  void reset(const model::RobotDynamics& dyn, const model::VectorQ& q) override;
+  void updateContacts(const model::RobotDynamics& dyn, const control::OperatorCommand& op,
+                      Contacts& contacts) override;
+  void updateLevels(const TickContext& tick, std::span<qp::Task> levels) override;
+  void writeTracking(control::TrackingDiagnostics& tracking) const override;
+
+  const plan::Gait& gait() const { return gait_; }
+  const plan::LipMpc& mpc() const { return mpc_; }
+  const PointReference& comReference() const { return com_ref_; }
+
+ private:
+  void replan(const model::RobotDynamics& dyn);
+  void updateComReference(const model::RobotDynamics& dyn);
+  double forceBoundScale(double ramp) const;
+
+  const model::RobotModel& model_;
+  TrotConfig config_;
+  plan::Gait gait_;
+  plan::LipMpc mpc_;
+  plan::LipMpcInput mpc_in_;
+  std::array<plan::SwingTrajectory, control::kNumFeet> swing_;
+  std::array<PointReference, control::kNumFeet> foot_ref_{};
+  std::array<bool, control::kNumFeet> scheduled_touchdown_{};
+  double t_s_ = 0.0;
+  Eigen::Vector3d command_ = Eigen::Vector3d::Zero();
+  PointReference com_ref_;
+  PoseReference orientation_ref_;
+  double com_height_m_ = 0.45;  // above the mean stance-foot height
+  double ground_z_m_ = 0.0;
+  Eigen::VectorXd arm_q_ref_, arm_qd_ref_;
+  qp::Task swing_task_, arm_task_;  // the parts of swing_feet_arm
+  Eigen::Vector3d com_pos_m_ = Eigen::Vector3d::Zero(), com_vel_m_s_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d base_pos_m_ = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d base_R_ = Eigen::Matrix3d::Identity();
+};
+
+}  // namespace quadarm::wbc

@@ -1,0 +1,224 @@
+#include "quadarm/wbc/trot_stack.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Geometry>
+
+namespace quadarm::wbc {
+
+using control::kFirstArmJoint;
+using control::kNumArmJoints;
+using control::kNumFeet;
+
+namespace {
+
+constexpr int kLevelSafeSet = 0;
+constexpr int kLevelSwingArm = 1;
+constexpr int kLevelOrientation = 2;
+constexpr int kLevelMomentum = 3;
+
+double yawOf(const Eigen::Matrix3d& R) {
+  return std::atan2(R(1, 0), R(0, 0));
+}
+
+Eigen::Matrix3d yawMatrix(double yaw_rad) {
+  return Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+}
+
+plan::LipMpcParams mpcParamsFor(const TrotConfig& config) {
+  plan::LipMpcParams p = config.mpc;
+  p.step_duration_s = 0.5 * config.gait.period_s;  // a trot steps twice per period
+  p.gravity_m_s2 = std::abs(p.gravity_m_s2);
+  return p;
+}
+
+}  // namespace
+
+TrotConfig::TrotConfig() {
+  force_continuity = true;
+}
+
+TrotStack::TrotStack(const model::RobotModel& model, const TrotConfig& config)
+    : model_(model),
+      config_(config),
+      gait_(config_.gait),
+      mpc_(mpcParamsFor(config_)),
+      swing_{plan::SwingTrajectory(config_.swing), plan::SwingTrajectory(config_.swing),
+             plan::SwingTrajectory(config_.swing), plan::SwingTrajectory(config_.swing)} {
+  arm_q_ref_ = Eigen::VectorXd::Zero(kNumArmJoints);
+  arm_qd_ref_ = Eigen::VectorXd::Zero(kNumArmJoints);
+  swing_task_ = makeTask("swing_feet", kSwingFootRows, 0);
+  arm_task_ = makeTask("arm_hold", kNumArmJoints, 0);
+}
+
+std::vector<qp::Task> TrotStack::makeLevels() const {
+  return {makeTask("safe_set", 0, kSafeSetRows),
+          qp::stackTasks("swing_feet_arm", {swing_task_, arm_task_}),
+          makeTask("base_orientation", kOrientationRows, 0),
+          makeTask("momentum", kMomentumRows, 0)};
+}
+
+void TrotStack::reset(const model::RobotDynamics& dyn, const model::VectorQ& q) {
+  t_s_ = 0.0;
+  gait_.reset();
+  ground_z_m_ = 0.0;
+  for (int f = 0; f < kNumFeet; ++f) ground_z_m_ += dyn.foot_pos_m[f].z() / kNumFeet;
+  com_height_m_ =
+      config_.com_height_from_stand ? dyn.com_pos_m.z() - ground_z_m_ : config_.mpc.com_height_m;
+  if (config_.com_height_from_stand) {
+    plan::LipMpcParams p = mpcParamsFor(config_);
+    p.com_height_m = com_height_m_;
+    mpc_ = plan::LipMpc(p);  // setup, not a tick: may allocate
+  }
+  const double yaw = yawOf(dyn.base_R);
+  mpc_.reset(t_s_, dyn.com_pos_m, yaw);
+  command_.setZero();
+  com_ref_ = PointReference{};
+  com_ref_.pos_m = dyn.com_pos_m;
+  orientation_ref_ = PoseReference{};
+  orientation_ref_.R = yawMatrix(yaw);
+  for (int f = 0; f < kNumFeet; ++f) {
+    foot_ref_[f] = PointReference{};
+    foot_ref_[f].pos_m = dyn.foot_pos_m[f];
+    swing_[f].start(dyn.foot_pos_m[f], dyn.foot_pos_m[f], gait_.schedule().swingDuration_s());
+  }
+  scheduled_touchdown_.fill(false);
+  for (int i = 0; i < kNumArmJoints; ++i) arm_q_ref_[i] = q[7 + kFirstArmJoint + i];
+  arm_qd_ref_.setZero();
+  com_pos_m_ = dyn.com_pos_m;
+  com_vel_m_s_ = dyn.com_vel_m_s;
+  base_pos_m_ = dyn.base_pos_m;
+  base_R_ = dyn.base_R;
+}
+
+double TrotStack::forceBoundScale(double ramp) const {
+  // The gait's ramp runs from 1/n to 1; the bound runs from just above the normal-force minimum
+  // to the full f_max, so that a lifting foot carries almost nothing at its last stance tick.
+  const double n = std::max(1, config_.gait.contact_ramp_ticks);
+  const double floor = std::min(1.0, 1.5 * config_.friction.f_min_N / config_.friction.f_max_N);
+  if (n <= 1.0 || ramp >= 1.0) return 1.0;
+  const double r = std::clamp((ramp - 1.0 / n) / (1.0 - 1.0 / n), 0.0, 1.0);
+  return floor + (1.0 - floor) * r;
+}
+
+void TrotStack::replan(const model::RobotDynamics& dyn) {
+  if (!plan::fillContactsFromGait(gait_, mpc_in_)) return;
+  mpc_in_.t_s = t_s_;
+  mpc_in_.com_pos_m = dyn.com_pos_m;
+  mpc_in_.com_vel_m_s = dyn.com_vel_m_s;
+  for (int f = 0; f < kNumFeet; ++f) mpc_in_.foot_pos_m[f] = dyn.foot_pos_m[f];
+  mpc_in_.command = command_;
+  mpc_.replan(mpc_in_);  // on a failed QP the MPC holds its ZMP (no stepping on): still safe
+}
+
+void TrotStack::updateContacts(const model::RobotDynamics& dyn, const control::OperatorCommand& op,
+                               Contacts& contacts) {
+  const Eigen::Vector3d& cmd = op.base_velocity;
+  const bool commanded = cmd.allFinite() && (cmd.head<2>().norm() > config_.walk_threshold_m_s ||
+                                             std::abs(cmd.z()) > config_.walk_threshold_rad_s);
+  command_ = commanded ? cmd : Eigen::Vector3d::Zero();
+  const bool moving = dyn.com_vel_m_s.head<2>().norm() > config_.stop_speed_m_s;
+  const plan::GaitMode before = gait_.mode();
+  gait_.update(commanded || (before != plan::GaitMode::Standing && moving));
+  t_s_ += config_.control_dt_s;
+
+  bool need_plan = before == plan::GaitMode::Standing && gait_.mode() != plan::GaitMode::Standing;
+  for (int f = 0; f < kNumFeet; ++f) {
+    scheduled_touchdown_[f] = gait_.foot(f).touchdown;
+    need_plan = need_plan || gait_.foot(f).touchdown;
+  }
+  if (need_plan) replan(dyn);
+  for (int f = 0; f < kNumFeet; ++f) {
+    const plan::FootGait& g = gait_.foot(f);
+    if (g.liftoff) {
+      swing_[f].start(dyn.foot_pos_m[f], mpc_.foothold_m(f), gait_.schedule().swingDuration_s());
+    }
+    contacts.stance[f] = g.stance;
+    contacts.normal[f] = Eigen::Vector3d::UnitZ();
+    contacts.force_max_scale[f] = g.stance ? forceBoundScale(g.contact_ramp) : 0.0;
+  }
+}
+
+void TrotStack::updateComReference(const model::RobotDynamics& dyn) {
+  if (gait_.mode() != plan::GaitMode::Standing) {
+    const plan::ComReference r = mpc_.comReference(t_s_);
+    com_ref_.pos_m = r.pos_m;
+    com_ref_.vel_m_s = r.vel_m_s;
+    com_ref_.acc_m_s2 = r.acc_m_s2;
+  } else {
+    // Settle over the support polygon's centre: a critically damped filter from where the
+    // reference was, so that the end of a trot does not step the reference.
+    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+    for (int f = 0; f < kNumFeet; ++f) centre += dyn.foot_pos_m[f].head<2>() / kNumFeet;
+    const double w = config_.stand_settle_rad_s, dt = config_.control_dt_s;
+    const Eigen::Vector2d acc =
+        w * w * (centre - com_ref_.pos_m.head<2>()) - 2.0 * w * com_ref_.vel_m_s.head<2>();
+    com_ref_.acc_m_s2.head<2>() = acc;
+    com_ref_.vel_m_s.head<2>() += acc * dt;
+    com_ref_.pos_m.head<2>() += com_ref_.vel_m_s.head<2>() * dt;
+  }
+  com_ref_.pos_m.z() = ground_z_m_ + com_height_m_;
+  com_ref_.vel_m_s.z() = 0.0;
+  com_ref_.acc_m_s2.z() = 0.0;
+}
+
+void TrotStack::updateLevels(const TickContext& tick, std::span<qp::Task> levels) {
+  const model::RobotDynamics& dyn = tick.dyn;
+  updateComReference(dyn);
+  const double yaw = mpc_.yaw_rad(t_s_);
+  orientation_ref_.R = yawMatrix(yaw);
+  orientation_ref_.omega_rad_s = Eigen::Vector3d{
+      0.0, 0.0, gait_.mode() == plan::GaitMode::Standing ? 0.0 : mpc_.yawRate_rad_s()};
+  for (int f = 0; f < kNumFeet; ++f) {
+    if (tick.contacts.stance[f]) {
+      foot_ref_[f] = PointReference{};
+      foot_ref_[f].pos_m = dyn.foot_pos_m[f];
+      continue;
+    }
+    const plan::SwingSample s = swing_[f].sample(gait_.foot(f).swing_phase);
+    foot_ref_[f].pos_m = s.pos_m;
+    foot_ref_[f].vel_m_s = s.vel_m_s;
+    foot_ref_[f].acc_m_s2 = s.acc_m_s2;
+  }
+
+  SafeSetParams safe = config_.safe_set;
+  updateBaseSafeSetTask(dyn, tick.v, tick.contacts, safe, levels[kLevelSafeSet]);
+  updateSwingFootTask(dyn, tick.v, tick.contacts, foot_ref_, config_.swing_gains, swing_task_);
+  updateJointPdTask(tick.q, tick.v, kFirstArmJoint, kNumArmJoints, arm_q_ref_, arm_qd_ref_,
+                    config_.arm_gains, arm_task_);
+  copyRowsInto({&swing_task_, &arm_task_}, levels[kLevelSwingArm]);
+  updateBaseOrientationTask(dyn, tick.v, orientation_ref_, config_.orientation_gains,
+                            levels[kLevelOrientation]);
+  updateCentroidalMomentumTask(dyn, tick.v, com_ref_, config_.momentum_gains,
+                               levels[kLevelMomentum]);
+  com_pos_m_ = dyn.com_pos_m;
+  com_vel_m_s_ = dyn.com_vel_m_s;
+  base_pos_m_ = dyn.base_pos_m;
+  base_R_ = dyn.base_R;
+}
+
+void TrotStack::writeTracking(control::TrackingDiagnostics& t) const {
+  t.loco = true;
+  t.gait_mode = plan::toString(gait_.mode());
+  t.base_vel_cmd = command_;
+  t.com_ref_pos_m = com_ref_.pos_m;
+  t.com_ref_vel_m_s = com_ref_.vel_m_s;
+  t.com_pos_m = com_pos_m_;
+  t.com_vel_m_s = com_vel_m_s_;
+  t.yaw_ref_rad = yawOf(orientation_ref_.R);
+  t.zmp_m = mpc_.zmp_m(0);
+  // The base's reference: the measured position (trotting tracks the CoM, not the base's
+  // position) and the reference orientation.
+  t.base_ref_pos_m = base_pos_m_;
+  t.base_ref_R = orientation_ref_.R;
+  t.base_pos_m = base_pos_m_;
+  t.base_R = base_R_;
+  for (int f = 0; f < kNumFeet; ++f) {
+    t.foothold_m[f] = gait_.foot(f).stance ? foot_ref_[f].pos_m : swing_[f].foothold_m();
+    t.foot_ref_pos_m[f] = foot_ref_[f].pos_m;
+    t.scheduled_touchdown[f] = scheduled_touchdown_[f];
+  }
+}
+
+}  // namespace quadarm::wbc
