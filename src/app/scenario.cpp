@@ -83,7 +83,27 @@ void readWbc(const YamlReader& in, const YAML::Node& node, wbc::ManipulationConf
 
 void readTrot(const YamlReader& in, const YAML::Node& node, wbc::TrotConfig& out) {
   const std::string f = "controller.trot";
-  in.requireMap(node, f, {"period_s", "duty_factor", "swing_height_m", "contact_ramp_ticks"});
+  in.requireMap(
+      node, f,
+      {"period_s", "duty_factor", "swing_height_m", "contact_ramp_ticks", "max_step_m",
+       "foot_reach_radius_m", "velocity_weight", "step_weight", "velocity_feedback_gain"});
+  if (node["velocity_feedback_gain"]) {
+    out.velocity_feedback_gain =
+        in.number(node["velocity_feedback_gain"], f + ".velocity_feedback_gain", 0.0, 1.0);
+  }
+  if (node["max_step_m"]) {
+    out.mpc.max_step_m = in.vector<2>(node["max_step_m"], f + ".max_step_m", 0.01, 0.5);
+  }
+  if (node["foot_reach_radius_m"]) {
+    out.mpc.foot_reach_radius_m =
+        in.number(node["foot_reach_radius_m"], f + ".foot_reach_radius_m", 0.01, 0.5);
+  }
+  if (node["velocity_weight"]) {
+    out.mpc.velocity_weight = in.number(node["velocity_weight"], f + ".velocity_weight", 1e-6, 1e6);
+  }
+  if (node["step_weight"]) {
+    out.mpc.step_weight = in.number(node["step_weight"], f + ".step_weight", 0.0, 1e6);
+  }
   if (node["period_s"]) out.gait.period_s = in.number(node["period_s"], f + ".period_s", 0.2, 2.0);
   if (node["duty_factor"]) {
     out.gait.duty_factor = in.number(node["duty_factor"], f + ".duty_factor", 0.5, 0.9);

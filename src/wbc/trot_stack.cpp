@@ -26,6 +26,12 @@ Eigen::Matrix3d yawMatrix(double yaw_rad) {
   return Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
 }
 
+// The base's yaw rate (world z of its angular velocity); qvel[3:6] is in the base frame.
+double baseYawRate_rad_s(const model::RobotDynamics& dyn) {
+  const mjtNum* w = dyn.mjdata().qvel + 3;
+  return (dyn.base_R * Eigen::Vector3d(w[0], w[1], w[2])).z();
+}
+
 plan::LipMpcParams mpcParamsFor(const TrotConfig& config) {
   plan::LipMpcParams p = config.mpc;
   p.step_duration_s = 0.5 * config.gait.period_s;  // a trot steps twice per period
@@ -74,6 +80,9 @@ void TrotStack::reset(const model::RobotDynamics& dyn, const model::VectorQ& q) 
   const double yaw = yawOf(dyn.base_R);
   mpc_.reset(t_s_, dyn.com_pos_m, yaw);
   command_.setZero();
+  velocity_bias_.setZero();
+  have_plan_ = false;
+  previous_plan_command_.setZero();
   com_ref_ = PointReference{};
   com_ref_.pos_m = dyn.com_pos_m;
   orientation_ref_ = PoseReference{};
@@ -102,14 +111,43 @@ double TrotStack::forceBoundScale(double ramp) const {
   return floor + (1.0 - floor) * r;
 }
 
+void TrotStack::updateVelocityBias(const model::RobotDynamics& dyn) {
+  const double elapsed_s = t_s_ - plan_t_s_;
+  // Only over steps in steady state: the same command over this step and the one before (a
+  // step that accelerates toward a new command is not an offset to learn).
+  const bool steady = plan_command_.squaredNorm() > 0.0 && command_ == plan_command_ &&
+                      previous_plan_command_ == plan_command_;
+  previous_plan_command_ = plan_command_;
+  if (!have_plan_ || !steady || elapsed_s < 0.5 * gait_.schedule().stanceDuration_s()) return;
+  // The step's mean velocity in the heading frame it was planned in.
+  const Eigen::Vector2d v_world = (dyn.com_pos_m - plan_com_m_).head<2>() / elapsed_s;
+  const Eigen::Vector2d v_heading = Eigen::Rotation2Dd(-plan_yaw_rad_).toRotationMatrix() * v_world;
+  double dyaw = yawOf(dyn.base_R) - plan_yaw_rad_;
+  dyaw = std::atan2(std::sin(dyaw), std::cos(dyaw));
+  Eigen::Vector3d error;
+  error << plan_command_.head<2>() - v_heading, plan_command_.z() - dyaw / elapsed_s;
+  velocity_bias_ += config_.velocity_feedback_gain * error;
+  for (int i = 0; i < 3; ++i) {
+    velocity_bias_[i] =
+        std::clamp(velocity_bias_[i], -config_.velocity_bias_max[i], config_.velocity_bias_max[i]);
+  }
+}
+
 void TrotStack::replan(const model::RobotDynamics& dyn) {
   if (!plan::fillContactsFromGait(gait_, mpc_in_)) return;
+  updateVelocityBias(dyn);
   mpc_in_.t_s = t_s_;
   mpc_in_.com_pos_m = dyn.com_pos_m;
   mpc_in_.com_vel_m_s = dyn.com_vel_m_s;
   for (int f = 0; f < kNumFeet; ++f) mpc_in_.foot_pos_m[f] = dyn.foot_pos_m[f];
-  mpc_in_.command = command_;
+  const bool commanded = command_.squaredNorm() > 0.0;
+  mpc_in_.command = commanded ? Eigen::Vector3d(command_ + velocity_bias_) : command_;
   mpc_.replan(mpc_in_);  // on a failed QP the MPC holds its ZMP (no stepping on): still safe
+  have_plan_ = true;
+  plan_t_s_ = t_s_;
+  plan_yaw_rad_ = yawOf(dyn.base_R);
+  plan_com_m_ = dyn.com_pos_m;
+  plan_command_ = command_;
 }
 
 void TrotStack::updateContacts(const model::RobotDynamics& dyn, const control::OperatorCommand& op,
@@ -118,7 +156,8 @@ void TrotStack::updateContacts(const model::RobotDynamics& dyn, const control::O
   const bool commanded = cmd.allFinite() && (cmd.head<2>().norm() > config_.walk_threshold_m_s ||
                                              std::abs(cmd.z()) > config_.walk_threshold_rad_s);
   command_ = commanded ? cmd : Eigen::Vector3d::Zero();
-  const bool moving = dyn.com_vel_m_s.head<2>().norm() > config_.stop_speed_m_s;
+  const bool moving = dyn.com_vel_m_s.head<2>().norm() > config_.stop_speed_m_s ||
+                      std::abs(baseYawRate_rad_s(dyn)) > config_.stop_yaw_rate_rad_s;
   const plan::GaitMode before = gait_.mode();
   gait_.update(commanded || (before != plan::GaitMode::Standing && moving));
   t_s_ += config_.control_dt_s;
@@ -129,6 +168,11 @@ void TrotStack::updateContacts(const model::RobotDynamics& dyn, const control::O
     need_plan = need_plan || gait_.foot(f).touchdown;
   }
   if (need_plan) replan(dyn);
+  if (before != plan::GaitMode::Standing && gait_.mode() == plan::GaitMode::Standing) {
+    // Stood still: the yaw reference stops where it is (the last plan may still carry a yaw
+    // rate, and no touchdown will replan it).
+    mpc_.reset(t_s_, dyn.com_pos_m, mpc_.yaw_rad(t_s_));
+  }
   for (int f = 0; f < kNumFeet; ++f) {
     const plan::FootGait& g = gait_.foot(f);
     if (g.liftoff) {

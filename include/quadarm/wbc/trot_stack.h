@@ -32,7 +32,14 @@ struct TrotConfig : CoreConfig {
   // 20 ticks: the force bound rises by 15 N a tick; with 10 ticks a landing foot's force, which
   // follows its bound, stepped the leg's torques by up to 15 % of their limits each tick.
   plan::GaitParams gait{0.6, 0.6, {0.0, 0.5, 0.5, 0.0}, 0.002, 20};
-  plan::LipMpcParams mpc;             // step_duration_s is set to half the gait period
+  // step_duration_s is set to half the gait period. Steps of up to 0.2 m along x and 0.15 m
+  // across: METHOD.md's 0.15 / 0.10 leave no margin at 0.5 m/s forward (0.15 m a step) and none
+  // to correct with at 0.3 m/s sideways, where the lateral trot then diverged and fell.
+  plan::LipMpcParams mpc = [] {
+    plan::LipMpcParams p;
+    p.max_step_m = {0.2, 0.15};
+    return p;
+  }();
   bool com_height_from_stand = true;  // h = the measured CoM height above the feet at reset
   // Lands exactly at the foothold (the stance feet's contact height): aiming below it pressed a
   // foot into the ground before its scheduled touchdown, with a force the controller did not
@@ -49,8 +56,20 @@ struct TrotConfig : CoreConfig {
   // After the command ends the gait keeps stepping while the CoM moves faster than this (m/s):
   // stopping on four feet with the CoM still moving is what tips a trot over (docs/planning.md).
   double stop_speed_m_s = 0.05;
+  double stop_yaw_rate_rad_s = 0.1;  // and while the base turns faster than this
   // Standing, the CoM reference settles over the support polygon's centre, critically damped.
   double stand_settle_rad_s = 4.0;
+  // Velocity feedback around the MPC: at each replan the mean CoM velocity of the step just
+  // ended (its displacement over its duration) is compared with the command that step had, and
+  // this fraction of the error is added to a bias on the command the MPC receives. It removes
+  // the steady offset the model's errors leave (measured: about -0.03 m/s along x, whatever the
+  // direction, from the arm's mass ahead of the hips). The bias is clamped, only acts while a
+  // velocity is commanded, and is kept across commands (the offset is the robot's, not the
+  // command's).
+  // Not across (0 m/s): a lateral bias learned while accelerating made the sideways trot
+  // overshoot to 0.6 m/s and fall; without it the lateral error is about 0.035 m/s.
+  double velocity_feedback_gain = 0.3;
+  Eigen::Vector3d velocity_bias_max{0.08, 0.0, 0.2};  // m/s, m/s, rad/s
 };
 
 class TrotStack final : public TaskStack {
@@ -69,6 +88,7 @@ class TrotStack final : public TaskStack {
 
  private:
   void replan(const model::RobotDynamics& dyn);
+  void updateVelocityBias(const model::RobotDynamics& dyn);
   void updateComReference(const model::RobotDynamics& dyn);
   double forceBoundScale(double ramp) const;
 
@@ -82,6 +102,12 @@ class TrotStack final : public TaskStack {
   std::array<bool, control::kNumFeet> scheduled_touchdown_{};
   double t_s_ = 0.0;
   Eigen::Vector3d command_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d velocity_bias_ = Eigen::Vector3d::Zero();  // added to the MPC's command
+  // The last replan: time, CoM, base yaw and the command it planned for.
+  bool have_plan_ = false;
+  double plan_t_s_ = 0.0, plan_yaw_rad_ = 0.0;
+  Eigen::Vector3d plan_com_m_ = Eigen::Vector3d::Zero(), plan_command_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d previous_plan_command_ = Eigen::Vector3d::Zero();
   PointReference com_ref_;
   PoseReference orientation_ref_;
   double com_height_m_ = 0.45;  // above the mean stance-foot height
