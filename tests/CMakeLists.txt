@@ -17,7 +17,8 @@ quadarm_test(app_tests SOURCES app/scenario_test.cpp app/cli_test.cpp app/cli_in
                         app/timeline_test.cpp LIBS quadarm_app)
 target_compile_definitions(app_tests PRIVATE QUADARM_HQP_SOLVE="$<TARGET_FILE:hqp_solve>")
 quadarm_test(wbc_tests SOURCES wbc/stand_controller_test.cpp wbc/tasks_test.cpp
-                        wbc/manipulation_controller_test.cpp LIBS quadarm_wbc quadarm_sim)
+                        wbc/manipulation_controller_test.cpp wbc/trot_controller_test.cpp
+             LIBS quadarm_wbc quadarm_sim)
 add_dependencies(app_tests quadarm hqp_solve)
 
 # Issue 12: the seeded fuzz of the tools' inputs (tests/app/fuzz_test.cpp), a binary of its own
@@ -28,7 +29,7 @@ add_dependencies(fuzz_tests quadarm hqp_solve)
 
 # The paper's experiments as closed-loop checks: each scenario's own `expect` block decides.
 foreach(scenario stand manip_teleop manip_reach_ground manip_reach_far manip_fast manip_payload
-                 manip_push)
+                 manip_push trot_flat)
   add_test(NAME scenario_${scenario}
            COMMAND quadarm run ${PROJECT_SOURCE_DIR}/scenarios/${scenario}.yaml --headless)
 endforeach()

@@ -137,9 +137,10 @@ void updateJointLimitTask(const model::RobotModel& model, const model::VectorQ& 
         q_max = std::min(q_max, lim.q_max_rad - params.position_margin_rad);
         q_min = std::max(q_min, lim.q_min_rad + params.position_margin_rad);
       }
+      const bool leg = j < control::kFirstArmJoint;
       const double lookahead_s =
-          j < control::kFirstArmJoint && params.leg_position_lookahead_s > 0.0
-              ? params.leg_position_lookahead_s
+          leg && params.position_lookahead_s > 0.0 && params.leg_position_lookahead_s > 0.0
+              ? std::min(params.position_lookahead_s, params.leg_position_lookahead_s)
               : params.position_lookahead_s;
       const double T = lookahead_s > 0.0 ? lookahead_s : dt;
       upper = std::min(upper, 2.0 / (T * T) * (q_max - qj - qdj * T));

@@ -48,16 +48,17 @@ struct JointLimitParams {
   // bound is stopped within a few ticks, a torque step that shakes the whole robot; with 0.1 s it
   // slows down as it approaches (speed about distance / 0.05 s), smoothly. 0: use lookahead_k.
   double position_lookahead_s = 0.1;
-  // The legs' joints use a shorter one: they are 25-30 times faster than the arm's, and a swing
-  // leg's knee accelerates at about 100 rad/s^2 within a few tenths of a radian of its range;
-  // 0.1 s would cut that (the bound is 2 / T^2 of the distance left), and the swing-foot task
-  // would then take the missing acceleration from the base (trotting, docs/wbc.md). 0.04 s still
-  // brakes a leg joint at 5 rad/s within 0.1 rad. 0: position_lookahead_s.
-  double leg_position_lookahead_s = 0.04;
   // The controller aims inside the physical limits by these margins, so that tracking error and
   // the discrete look-ahead do not carry a joint onto (or a hair past) its real limit.
   double position_margin_rad = 0.02;
   double speed_fraction = 0.95;  // of each joint's speed limit
+  // The legs' joints use a shorter one: they are 25-30 times faster than the arm's, and a swing
+  // leg's knee accelerates at about 100 rad/s^2 within a few tenths of a radian of its range;
+  // 0.1 s would cut that (the bound is 2 / T^2 of the distance left), and the swing-foot task
+  // would then take the missing acceleration from the base (trotting, docs/wbc.md). 0.04 s still
+  // brakes a leg joint at 5 rad/s within 0.1 rad. Used only where position_lookahead_s > 0
+  // (0 there: every joint uses lookahead_k).
+  double leg_position_lookahead_s = 0.04;
   // Extra position bounds per joint (rad; +-inf for none), inside which the joint must stay on
   // top of its range: the side of a kinematic singularity it started on (singularBandBounds).
   std::array<double, control::kNumJoints> band_min_rad = unboundedJoints(-1.0);
