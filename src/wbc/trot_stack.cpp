@@ -93,6 +93,9 @@ void TrotStack::reset(const model::RobotDynamics& dyn, const model::VectorQ& q) 
     swing_[f].start(dyn.foot_pos_m[f], dyn.foot_pos_m[f], gait_.schedule().swingDuration_s());
   }
   scheduled_touchdown_.fill(false);
+  correction_.fill(SwingCorrection{});
+  ticks_since_plan_ = 0;
+  mid_step_replans_ = 0;
   for (int i = 0; i < kNumArmJoints; ++i) arm_q_ref_[i] = q[7 + kFirstArmJoint + i];
   arm_qd_ref_.setZero();
   com_pos_m_ = dyn.com_pos_m;
@@ -148,6 +151,36 @@ void TrotStack::replan(const model::RobotDynamics& dyn) {
   plan_yaw_rad_ = yawOf(dyn.base_R);
   plan_com_m_ = dyn.com_pos_m;
   plan_command_ = command_;
+  ticks_since_plan_ = 0;
+}
+
+void TrotStack::replanAfterDisturbance(const model::RobotDynamics& dyn) {
+  replan(dyn);
+  ++mid_step_replans_;
+  for (int f = 0; f < kNumFeet; ++f) {
+    const plan::FootGait& g = gait_.foot(f);
+    if (g.stance || correction_[f].active || g.swing_phase > config_.retarget_max_phase) continue;
+    Eigen::Vector3d delta = mpc_.foothold_m(f) - swing_[f].foothold_m();
+    delta.z() = 0.0;
+    correction_[f] = SwingCorrection{true, delta, g.swing_phase};
+  }
+}
+
+PointReference TrotStack::swingReference(int foot) const {
+  const double phase = gait_.foot(foot).swing_phase;
+  const plan::SwingSample s = swing_[foot].sample(phase);
+  PointReference r{s.pos_m, s.vel_m_s, s.acc_m_s2};
+  const SwingCorrection& c = correction_[foot];
+  if (c.active) {
+    // delta * blend(u), u = (phase - phase0) / (1 - phase0), with d phase / dt = 1 / T_swing.
+    const double span = 1.0 - c.phase0;
+    const plan::Blend b = plan::quinticBlend((phase - c.phase0) / span);
+    const double rate = 1.0 / (span * swing_[foot].duration_s());  // du/dt
+    r.pos_m += c.delta_m * b.s;
+    r.vel_m_s += c.delta_m * (b.ds * rate);
+    r.acc_m_s2 += c.delta_m * (b.dds * rate * rate);
+  }
+  return r;
 }
 
 void TrotStack::updateContacts(const model::RobotDynamics& dyn, const control::OperatorCommand& op,
@@ -167,7 +200,15 @@ void TrotStack::updateContacts(const model::RobotDynamics& dyn, const control::O
     scheduled_touchdown_[f] = gait_.foot(f).touchdown;
     need_plan = need_plan || gait_.foot(f).touchdown;
   }
-  if (need_plan) replan(dyn);
+  ++ticks_since_plan_;
+  if (need_plan) {
+    replan(dyn);
+  } else if (gait_.mode() == plan::GaitMode::Trotting &&
+             ticks_since_plan_ > config_.gait.contact_ramp_ticks &&
+             (dyn.com_vel_m_s - com_ref_.vel_m_s).head<2>().norm() >
+                 config_.replan_velocity_error_m_s) {
+    replanAfterDisturbance(dyn);
+  }
   if (before != plan::GaitMode::Standing && gait_.mode() == plan::GaitMode::Standing) {
     // Stood still: the yaw reference stops where it is (the last plan may still carry a yaw
     // rate, and no touchdown will replan it).
@@ -177,6 +218,7 @@ void TrotStack::updateContacts(const model::RobotDynamics& dyn, const control::O
     const plan::FootGait& g = gait_.foot(f);
     if (g.liftoff) {
       swing_[f].start(dyn.foot_pos_m[f], mpc_.foothold_m(f), gait_.schedule().swingDuration_s());
+      correction_[f] = SwingCorrection{};
     }
     contacts.stance[f] = g.stance;
     contacts.normal[f] = Eigen::Vector3d::UnitZ();
@@ -220,10 +262,7 @@ void TrotStack::updateLevels(const TickContext& tick, std::span<qp::Task> levels
       foot_ref_[f].pos_m = dyn.foot_pos_m[f];
       continue;
     }
-    const plan::SwingSample s = swing_[f].sample(gait_.foot(f).swing_phase);
-    foot_ref_[f].pos_m = s.pos_m;
-    foot_ref_[f].vel_m_s = s.vel_m_s;
-    foot_ref_[f].acc_m_s2 = s.acc_m_s2;
+    foot_ref_[f] = swingReference(f);
   }
 
   SafeSetParams safe = config_.safe_set;
@@ -259,7 +298,9 @@ void TrotStack::writeTracking(control::TrackingDiagnostics& t) const {
   t.base_pos_m = base_pos_m_;
   t.base_R = base_R_;
   for (int f = 0; f < kNumFeet; ++f) {
-    t.foothold_m[f] = gait_.foot(f).stance ? foot_ref_[f].pos_m : swing_[f].foothold_m();
+    t.foothold_m[f] = gait_.foot(f).stance
+                          ? foot_ref_[f].pos_m
+                          : Eigen::Vector3d(swing_[f].foothold_m() + correction_[f].delta_m);
     t.foot_ref_pos_m[f] = foot_ref_[f].pos_m;
     t.scheduled_touchdown[f] = scheduled_touchdown_[f];
   }

@@ -32,12 +32,15 @@ struct TrotConfig : CoreConfig {
   // 20 ticks: the force bound rises by 15 N a tick; with 10 ticks a landing foot's force, which
   // follows its bound, stepped the leg's torques by up to 15 % of their limits each tick.
   plan::GaitParams gait{0.6, 0.6, {0.0, 0.5, 0.5, 0.0}, 0.002, 20};
-  // step_duration_s is set to half the gait period. Steps of up to 0.2 m along x and 0.15 m
-  // across: METHOD.md's 0.15 / 0.10 leave no margin at 0.5 m/s forward (0.15 m a step) and none
-  // to correct with at 0.3 m/s sideways, where the lateral trot then diverged and fell.
+  // step_duration_s is set to half the gait period. Steps of up to 0.2 m along x and across,
+  // footholds within 0.2 m of the nominal: METHOD.md's 0.15 / 0.10 and 0.15 leave no margin at
+  // 0.5 m/s forward (0.15 m a step), none to correct with at 0.3 m/s sideways (the lateral trot
+  // diverged and fell), and too little for a 100 N x 0.1 s side push (0.33 m/s; it fell with
+  // 0.15 m, recovers in two steps with 0.2 m).
   plan::LipMpcParams mpc = [] {
     plan::LipMpcParams p;
-    p.max_step_m = {0.2, 0.15};
+    p.max_step_m = {0.2, 0.2};
+    p.foot_reach_radius_m = 0.2;
     return p;
   }();
   bool com_height_from_stand = true;  // h = the measured CoM height above the feet at reset
@@ -68,6 +71,13 @@ struct TrotConfig : CoreConfig {
   // command's).
   // Not across (0 m/s): a lateral bias learned while accelerating made the sideways trot
   // overshoot to 0.6 m/s and fall; without it the lateral error is about 0.035 m/s.
+  // Push recovery: when the measured CoM velocity leaves the plan's by more than this (m/s),
+  // the MPC replans at once from the measured state instead of waiting for the next touchdown,
+  // and each swing foot early enough in its swing (phase below retarget_max_phase) is steered to
+  // its new foothold: a quintic correction from the current phase to touchdown, so the foot's
+  // reference stays continuous in position, velocity and acceleration. Once per swing.
+  double replan_velocity_error_m_s = 0.15;
+  double retarget_max_phase = 0.7;
   double velocity_feedback_gain = 0.3;
   Eigen::Vector3d velocity_bias_max{0.08, 0.0, 0.2};  // m/s, m/s, rad/s
 };
@@ -85,9 +95,14 @@ class TrotStack final : public TaskStack {
   const plan::Gait& gait() const { return gait_; }
   const plan::LipMpc& mpc() const { return mpc_; }
   const PointReference& comReference() const { return com_ref_; }
+  // Replans between touchdowns, triggered by a CoM velocity off its plan (a push).
+  long midStepReplans() const { return mid_step_replans_; }
 
  private:
   void replan(const model::RobotDynamics& dyn);
+  // Replans mid-step after a push and steers the swing feet to the new footholds.
+  void replanAfterDisturbance(const model::RobotDynamics& dyn);
+  PointReference swingReference(int foot) const;
   void updateVelocityBias(const model::RobotDynamics& dyn);
   void updateComReference(const model::RobotDynamics& dyn);
   double forceBoundScale(double ramp) const;
@@ -99,6 +114,15 @@ class TrotStack final : public TaskStack {
   plan::LipMpcInput mpc_in_;
   std::array<plan::SwingTrajectory, control::kNumFeet> swing_;
   std::array<PointReference, control::kNumFeet> foot_ref_{};
+  // A swing foot's steering toward a foothold replanned in flight: added to its trajectory.
+  struct SwingCorrection {
+    bool active = false;
+    Eigen::Vector3d delta_m = Eigen::Vector3d::Zero();  // horizontal, at touchdown
+    double phase0 = 0.0;                                // the swing phase it started at
+  };
+  std::array<SwingCorrection, control::kNumFeet> correction_{};
+  int ticks_since_plan_ = 0;
+  long mid_step_replans_ = 0;
   std::array<bool, control::kNumFeet> scheduled_touchdown_{};
   double t_s_ = 0.0;
   Eigen::Vector3d command_ = Eigen::Vector3d::Zero();
