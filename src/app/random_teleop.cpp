@@ -7,8 +7,10 @@
 namespace quadarm::app {
 namespace {
 
-constexpr double kLetGoProbability = 0.2;  // share of twists that are zero
-constexpr unsigned kSeedMix = 1000003u;    // a prime: run seeds spread the event seeds apart
+constexpr double kLetGoProbability = 0.2;    // share of twists that are zero
+constexpr unsigned kSeedMix = 1000003u;      // a prime: run seeds spread the event seeds apart
+constexpr unsigned kBaseSeedOffset = 7919u;  // the base velocities' own stream
+constexpr double kStopProbability = 0.25;    // share of base velocity commands that stop
 
 Eigen::Vector3d randomDirection(std::mt19937& rng) {
   std::normal_distribution<double> normal(0.0, 1.0);
@@ -41,6 +43,33 @@ std::vector<TimelineEvent> expandRandomTeleop(const TimelineEvent& event, unsign
     }
     out.push_back(twist);
     t += twist.for_s;
+  }
+
+  // Base velocities: a sequence of its own, so that adding it leaves the twists and pushes of a
+  // seed unchanged. A quarter of the commands are stops; the others move along one, two or
+  // all three of vx, vy and the yaw rate.
+  const bool base = r.base_vx_min_m_s != 0.0 || r.base_vx_max_m_s != 0.0 ||
+                    r.base_vy_max_m_s > 0.0 || r.base_yaw_rate_max_rad_s > 0.0;
+  if (base) {
+    std::mt19937 base_rng(r.seed + kSeedMix * run_seed + kBaseSeedOffset);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const auto in = [&](double lo, double hi) { return lo + (hi - lo) * u(base_rng); };
+    for (double t = event.at_s; t < end_s;) {
+      TimelineEvent velocity;
+      velocity.kind = TimelineEvent::Kind::BaseVelocity;
+      velocity.at_s = t;
+      velocity.for_s = std::min(in(r.hold_min_s, r.hold_max_s), end_s - t);
+      if (u(base_rng) >= kStopProbability) {
+        if (u(base_rng) < 0.7)
+          velocity.base_velocity.x() = in(r.base_vx_min_m_s, r.base_vx_max_m_s);
+        if (u(base_rng) < 0.5) velocity.base_velocity.y() = in(-1.0, 1.0) * r.base_vy_max_m_s;
+        if (u(base_rng) < 0.5) {
+          velocity.base_velocity.z() = in(-1.0, 1.0) * r.base_yaw_rate_max_rad_s;
+        }
+      }
+      out.push_back(velocity);
+      t += velocity.for_s;
+    }
   }
 
   const bool hand = r.push_force_N > 0.0, trunk = r.push_trunk_force_N > 0.0;

@@ -199,7 +199,8 @@ TimelineEvent readEvent(const YamlReader& in, const YAML::Node& node, const std:
     const std::string f = field + ".random_teleop";
     in.requireMap(r, f,
                   {"seed", "max_linear_m_s", "max_angular_rad_s", "hold_s", "push_force_N",
-                   "push_trunk_force_N", "push_s", "push_every_s"});
+                   "push_trunk_force_N", "push_s", "push_every_s", "base_vx_m_s", "base_vy_max_m_s",
+                   "base_yaw_rate_max_rad_s"});
     if (!node["for_s"]) in.fail(node, field + ".for_s", "the interval's length in s", "nothing");
     RandomTeleop& out = e.random;
     if (r["seed"]) out.seed = static_cast<unsigned>(in.number(r["seed"], f + ".seed", 0, 1e9));
@@ -230,6 +231,25 @@ TimelineEvent readEvent(const YamlReader& in, const YAML::Node& node, const std:
           in.number(r["push_trunk_force_N"], f + ".push_trunk_force_N", 0.0, kMaxPushForce_N);
     }
     if (r["push_s"]) out.push_s = in.number(r["push_s"], f + ".push_s", 0.001, 10.0);
+    if (r["base_vx_m_s"]) {
+      const Eigen::Vector2d v = in.vector<2>(r["base_vx_m_s"], f + ".base_vx_m_s",
+                                             -kMaxLinearSpeed_m_s, kMaxLinearSpeed_m_s);
+      if (v[0] > v[1]) {
+        in.fail(r["base_vx_m_s"], f + ".base_vx_m_s", "[min, max] with min <= max",
+                YamlReader::describe(r["base_vx_m_s"]));
+      }
+      out.base_vx_min_m_s = v[0];
+      out.base_vx_max_m_s = v[1];
+    }
+    if (r["base_vy_max_m_s"]) {
+      out.base_vy_max_m_s =
+          in.number(r["base_vy_max_m_s"], f + ".base_vy_max_m_s", 0.0, kMaxLinearSpeed_m_s);
+    }
+    if (r["base_yaw_rate_max_rad_s"]) {
+      out.base_yaw_rate_max_rad_s =
+          in.number(r["base_yaw_rate_max_rad_s"], f + ".base_yaw_rate_max_rad_s", 0.0,
+                    kMaxAngularSpeed_rad_s);
+    }
     range("push_every_s", 0.05, out.push_every_min_s, out.push_every_max_s);
   }
   if (kinds != 1) {
@@ -360,7 +380,7 @@ Scenario loadScenario(const std::string& path) {
   s.controller.wbc.control_dt_s = 1.0 / s.sim.control_rate_hz;
   // The core's settings read from controller.wbc (friction, limits, solver) hold for both modes;
   // the trot keeps its own choice of force continuity (TrotConfig).
-  const bool trot_force_continuity = s.controller.trot.force_continuity;
+  const double trot_force_continuity = s.controller.trot.force_continuity;
   static_cast<wbc::CoreConfig&>(s.controller.trot) =
       static_cast<const wbc::CoreConfig&>(s.controller.wbc);
   s.controller.trot.force_continuity = trot_force_continuity;

@@ -42,7 +42,7 @@ plan::LipMpcParams mpcParamsFor(const TrotConfig& config) {
 }  // namespace
 
 TrotConfig::TrotConfig() {
-  force_continuity = true;
+  force_continuity = 0.98;
 }
 
 TrotStack::TrotStack(const model::RobotModel& model, const TrotConfig& config)

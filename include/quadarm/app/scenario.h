@@ -31,6 +31,11 @@ struct RandomTeleop {
   double push_trunk_force_N = 0.0;            // pushes on the trunk, horizontal (0: none)
   double push_s = 0.1;                        // duration of each push
   double push_every_min_s = 2.0, push_every_max_s = 6.0;  // time between pushes
+  // Base velocity commands (loco mode), held for random intervals like the twists, with stops:
+  // vx uniform in [min, max] (m/s), vy and the yaw rate within +-max. All zero: none.
+  double base_vx_min_m_s = 0.0, base_vx_max_m_s = 0.0;
+  double base_vy_max_m_s = 0.0;
+  double base_yaw_rate_max_rad_s = 0.0;
 };
 
 struct TimelineEvent {
