@@ -52,13 +52,17 @@ const LimitTick& LimitMetrics::update(const sim::Simulation& sim, const control:
   const control::JointCommand::JointVector tau = command.torqueAt(q, qd);
   std::array<bool, kNumFeet> stance{true, true, true, true};
   if (tracking != nullptr) stance = tracking->stance;
-  if (have_prev_ && stance == stance_prev_) {
+  // A trotting stack ramps its contact forces: every tick counts, with its own threshold.
+  const bool loco = tracking != nullptr && tracking->loco;
+  if (have_prev_ && (loco || stance == stance_prev_)) {
     for (int j = 0; j < kNumJoints; ++j) {
       const double frac = std::abs(tau[j] - tau_prev_[j]) / robot_.limits(j).tau_max_Nm;
       tick_.torque_step_max_frac = std::max(tick_.torque_step_max_frac, frac);
     }
     torque_step_max_frac_ = std::max(torque_step_max_frac_, tick_.torque_step_max_frac);
-    if (tick_.torque_step_max_frac > settings_.chatter_threshold_frac) ++chatter_ticks_;
+    const double threshold =
+        loco ? settings_.loco_chatter_threshold_frac : settings_.chatter_threshold_frac;
+    if (tick_.torque_step_max_frac > threshold) ++chatter_ticks_;
   }
   tau_prev_ = tau;
   stance_prev_ = stance;

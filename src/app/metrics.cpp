@@ -74,7 +74,8 @@ const std::vector<MetricInfo>& metricCatalogue() {
       {"joint_pos_over_limit_push_ticks", MetricType::Number,
        "the same within 0.5 s after a push starts"},
       {"torque_chatter_ticks", MetricType::Number,
-       "ticks where a joint's torque changed by > 10 % of its limit, no contact change"},
+       "ticks where a joint's torque changed by > 10 % of its limit, no contact change (a "
+       "trotting stack: > 15 %, every tick)"},
       {"torque_step_max_frac", MetricType::Number, "largest tick-to-tick torque change / limit"},
       {"foot_slip_path_m", MetricType::Number,
        "largest sliding path length of one foot while touching the ground (m)"},

@@ -5,8 +5,10 @@
 //    (the 0.5 s after each external push starts are counted apart: a hard push back-drives a
 //    joint whatever the controller does);
 //  - torque chatter: the commanded torque at the tick's state (feed-forward plus the driver's PD)
-//    against the previous tick's, per joint, as a fraction of the motor limit, on ticks where no
-//    contact changed;
+//    against the previous tick's, per joint, as a fraction of the motor limit. For a trotting stack
+//    (TrackingDiagnostics::loco) every tick counts, contact changes included, over 15 %: its
+//    contact forces ramp in and out, so a contact change is no excuse for a torque step. For the
+//    other controllers, ticks where a contact changed are left out and the threshold is 10 %;
 //  - each foot's sliding path while it touches the ground (|sliding velocity| integrated, so
 //    chatter does not cancel);
 //  - the largest slack each HQP level needed, and what the reference governor refused.
@@ -33,6 +35,8 @@ struct LimitMetricsSettings {
   double speed_tolerance = 0.05;         // a speed counts as over its limit beyond 5 %
   double push_window_s = 0.5;            // after a push starts, counted apart
   double chatter_threshold_frac = 0.10;  // of the motor limit, per tick
+  // The same for a trotting stack, on every tick (contact changes included).
+  double loco_chatter_threshold_frac = 0.15;
 };
 
 class LimitMetrics {
