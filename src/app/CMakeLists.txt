@@ -4,6 +4,7 @@ add_library(quadarm_app
   csv_log.cpp
   hqp_dump.cpp
   limit_metrics.cpp
+  loco_metrics.cpp
   metrics.cpp
   output_file.cpp
   random_teleop.cpp

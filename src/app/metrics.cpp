@@ -94,6 +94,29 @@ const std::vector<MetricInfo>& metricCatalogue() {
       {"ee_cmd_refused_max_m", MetricType::Number,
        "largest integral of |v_cmd - v_ref| over one operator command, linear (m)"},
       {"ee_cmd_refused_max_rad", MetricType::Number, "the same for the angular part (rad)"},
+      // Trotting (issue 9, LocoMetrics): present only when the controller ran a trotting stack.
+      {"base_travel_m", MetricType::Number, "horizontal path length of the trunk origin (m)"},
+      {"vel_track_err_mean_m_s", MetricType::Number,
+       "mean |v_cmd - v| in steady state, v the base's heading-frame velocity averaged over a gait "
+       "period (m/s)"},
+      {"vel_track_err_max_m_s", MetricType::Number, "the largest such error in steady state (m/s)"},
+      {"yaw_rate_track_err_mean_rad_s", MetricType::Number,
+       "mean |yaw rate cmd - yaw rate| in steady state, averaged over a gait period (rad/s)"},
+      {"yaw_rate_track_err_max_rad_s", MetricType::Number,
+       "the largest such error in steady state (rad/s)"},
+      {"steady_state_ticks", MetricType::Number,
+       "ticks the tracking errors are over: trotting, settled after a command change"},
+      {"stance_slip_max_m", MetricType::Number,
+       "largest sliding path of one foot within one stance phase of the schedule (m)"},
+      {"touchdown_timing_err_max_s", MetricType::Number,
+       "largest time between a scheduled touchdown and the nearest physical one (s)"},
+      {"scheduled_touchdown_count", MetricType::Number, "scheduled touchdowns timed"},
+      {"early_touchdown_count", MetricType::Number,
+       "scheduled touchdowns the foot reached more than 20 ms early"},
+      {"late_touchdown_count", MetricType::Number,
+       "scheduled touchdowns the foot reached more than 20 ms late"},
+      {"missed_touchdown_count", MetricType::Number,
+       "scheduled touchdowns with no physical touchdown within half a swing"},
   };
   return catalogue;
 }

@@ -1,0 +1,142 @@
+#pragma once
+// The trotting metrics of a run (issue 9; docs/metrics.md, "Trotting"), measured on the simulated
+// robot against the operator's command and the controller's gait schedule:
+//  - base_travel_m: the trunk origin's horizontal path length over the run;
+//  - velocity and yaw-rate tracking: the simulated base's velocity in the heading frame, averaged
+//    over the last gait period (a trot's velocity oscillates within each step), against the
+//    operator's command, on steady-state ticks only (trotting, at least settle_s after the command
+//    last changed, and a whole averaging window since then);
+//  - stance_slip_max_m: each foot's sliding path while it touches the ground, restarted at each
+//    new stance phase of the schedule;
+//  - touchdown timing: each scheduled touchdown against the nearest physical touchdown (rising
+//    edge of the foot's contact) within half a swing.
+//
+// The arithmetic runs on plain per-tick values (LocoTickInput), so it is tested on synthetic
+// ticks; locoTickInput() reads them from the simulation, the state, the operator command and the
+// controller's diagnostics.
+#include <array>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "quadarm/app/metrics.h"
+#include "quadarm/control/controller.h"
+#include "quadarm/control/operator_command.h"
+#include "quadarm/control/robot_state.h"
+#include "quadarm/plan/gait.h"
+#include "quadarm/sim/simulation.h"
+
+namespace quadarm::app {
+
+struct LocoMetricsSettings {
+  // After each change of the commanded base velocity, ticks within this time are not steady
+  // state (the first step after a change: the trot accelerates).
+  double settle_s = 1.0;
+  // The window of the moving average of the actual velocity: one gait period.
+  double gait_period_s = plan::GaitParams{}.period_s;
+  // One swing's duration; a scheduled touchdown is matched to a physical one within half of it.
+  double swing_s = plan::GaitParams{}.period_s * (1.0 - plan::GaitParams{}.duty_factor);
+  // A touchdown this much before (after) its scheduled time counts as early (late): the length of
+  // the gait's default contact-force ramp (10 ticks at 500 Hz), over which the controller expects
+  // the contact to come in.
+  double touchdown_tolerance_s = 0.02;
+};
+
+// One control tick as the metrics see it, world frame unless said otherwise.
+struct LocoTickInput {
+  double t_s = 0.0;
+  Eigen::Vector2d base_xy_m = Eigen::Vector2d::Zero();        // the simulated trunk origin
+  Eigen::Vector2d base_vel_xy_m_s = Eigen::Vector2d::Zero();  // its horizontal velocity
+  double base_yaw_rad = 0.0;                                  // its heading
+  double base_yaw_rate_rad_s = 0.0;  // world z component of its angular velocity
+  // The operator's command: [vx, vy (m/s) in the heading frame, yaw rate (rad/s)].
+  Eigen::Vector3d base_vel_cmd = Eigen::Vector3d::Zero();
+  bool loco = false;      // the controller reported a trotting stack this tick
+  bool trotting = false;  // its gait was "Trotting"
+  std::array<bool, control::kNumFeet> stance{};               // the schedule's stance flags
+  std::array<bool, control::kNumFeet> scheduled_touchdown{};  // the schedule put the foot down
+  std::array<bool, control::kNumFeet> foot_contact{};      // the foot touches the ground (physics)
+  std::array<double, control::kNumFeet> foot_slide_m_s{};  // |sliding velocity| of its contact
+};
+
+// This tick's findings, for the CSV log.
+struct LocoTick {
+  // The simulated base's velocity in the heading frame averaged over the last gait period (or the
+  // ticks so far, when fewer): [vx, vy (m/s), yaw rate (rad/s)].
+  Eigen::Vector3d vel_avg = Eigen::Vector3d::Zero();
+  bool steady = false;  // the tick counted in the tracking errors
+  std::array<bool, control::kNumFeet> foot_contact{};
+};
+
+// Reads one tick's inputs: the base from `state` (what the controller saw), contacts and sliding
+// from `sim` at the same instant, the command from `op`, the schedule from `tracking` (nullptr or
+// not loco: no schedule).
+LocoTickInput locoTickInput(const sim::Simulation& sim, const control::RobotState& state,
+                            const control::OperatorCommand& op,
+                            const control::TrackingDiagnostics* tracking);
+
+class LocoMetrics {
+ public:
+  // control_period_s: the time between update() calls (s). Throws std::invalid_argument naming
+  // the setting when a period or time is not positive and finite.
+  explicit LocoMetrics(double control_period_s, const LocoMetricsSettings& settings = {});
+  // Once per control tick, in time order. Allocates nothing.
+  const LocoTick& update(const LocoTickInput& in);
+  // True once a tick reported loco: only then does write() add the keys.
+  bool active() const { return loco_seen_; }
+  // The trotting keys, if active(). The tracking means and maxima are left out when no tick was
+  // in steady state, and the touchdown timing when no scheduled touchdown was resolved (an
+  // expectation on them then fails: there was nothing to measure).
+  void write(Metrics& metrics) const;
+
+ private:
+  // A scheduled touchdown waiting for the end of its matching window.
+  struct PendingTouchdown {
+    bool active = false;
+    double t_scheduled_s = 0.0;
+    bool matched = false;
+    double error_s = 0.0;  // physical minus scheduled time of the nearest physical touchdown
+  };
+  struct TouchdownStats {
+    long scheduled = 0;  // resolved scheduled touchdowns
+    long early = 0, late = 0, missed = 0;
+    double error_max_s = 0.0;
+  };
+  void resolve(const PendingTouchdown& pending, TouchdownStats& stats) const;
+  void updateTouchdowns(const LocoTickInput& in);
+
+  double dt_s_;
+  LocoMetricsSettings settings_;
+  int window_ticks_;  // ticks in one gait period
+  int settle_ticks_;  // ticks in settle_s
+  double match_window_s_;
+  LocoTick tick_;
+  bool loco_seen_ = false;
+  bool first_ = true;
+
+  double travel_m_ = 0.0;
+  Eigen::Vector2d base_xy_prev_m_ = Eigen::Vector2d::Zero();
+
+  std::vector<Eigen::Vector3d> window_;  // heading-frame [vx, vy, yaw rate], a ring
+  int window_next_ = 0;
+  int window_count_ = 0;
+  Eigen::Vector3d cmd_prev_ = Eigen::Vector3d::Zero();
+  long ticks_since_change_ = 0;  // since the command last changed (0 at the change)
+  long trotting_run_ = 0;        // consecutive trotting ticks since then
+  long steady_ticks_ = 0;
+  double vel_err_sum_ = 0.0, vel_err_max_ = 0.0;
+  double yaw_rate_err_sum_ = 0.0, yaw_rate_err_max_ = 0.0;
+
+  bool loco_prev_ = false;
+  std::array<bool, control::kNumFeet> stance_prev_{};
+  std::array<double, control::kNumFeet> stance_slip_m_{};
+  double stance_slip_max_m_ = 0.0;
+
+  std::array<bool, control::kNumFeet> contact_prev_{};
+  std::array<double, control::kNumFeet> last_contact_rise_s_{};
+  std::array<bool, control::kNumFeet> contact_rose_{};  // a rising edge was seen
+  std::array<PendingTouchdown, control::kNumFeet> pending_{};
+  TouchdownStats touchdowns_;
+};
+
+}  // namespace quadarm::app

@@ -1,0 +1,357 @@
+// LocoMetrics on synthetic ticks: a base that follows closed-form trajectories, feet whose
+// contact and sliding are set by hand, a schedule written out tick by tick. The oracles are the
+// trajectories' own numbers (speed times time, the offset put in, the slide put in, the delay put
+// in), not the metric's output.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include <mujoco/mujoco.h>
+#include <Eigen/Geometry>
+
+#include "quadarm/app/loco_metrics.h"
+#include "quadarm/model/robot_model.h"
+
+namespace quadarm::app {
+namespace {
+
+constexpr double kDt_s = 0.002;  // 500 Hz
+constexpr double kPeriod_s = 0.6;
+constexpr double kSwing_s = 0.3;
+
+LocoMetricsSettings settings() {
+  LocoMetricsSettings s;
+  s.settle_s = 1.0;
+  s.gait_period_s = kPeriod_s;
+  s.swing_s = kSwing_s;
+  s.touchdown_tolerance_s = 0.02;
+  return s;
+}
+
+// A trotting tick with four feet down and no schedule events.
+LocoTickInput trottingTick(long k) {
+  LocoTickInput in;
+  in.t_s = k * kDt_s;
+  in.loco = true;
+  in.trotting = true;
+  in.stance = {true, true, true, true};
+  in.foot_contact = {true, true, true, true};
+  return in;
+}
+
+// The base moving at a constant heading-frame velocity v_h = [vx, vy] while turning at a constant
+// yaw rate w (non-zero) from yaw psi0 at the origin: the world velocity is R(psi) v_h and the
+// position its closed-form integral.
+struct Turning {
+  double vx, vy, w, psi0;
+  void fill(LocoTickInput& in) const {
+    const double t = in.t_s, psi = psi0 + w * t;
+    in.base_yaw_rad = psi;
+    in.base_yaw_rate_rad_s = w;
+    in.base_vel_xy_m_s = {vx * std::cos(psi) - vy * std::sin(psi),
+                          vx * std::sin(psi) + vy * std::cos(psi)};
+    in.base_xy_m = {
+        (vx * (std::sin(psi) - std::sin(psi0)) + vy * (std::cos(psi) - std::cos(psi0))) / w,
+        (vx * (std::cos(psi0) - std::cos(psi)) + vy * (std::sin(psi) - std::sin(psi0))) / w};
+  }
+};
+
+double number(const Metrics& m, const std::string& key) {
+  EXPECT_TRUE(m.contains(key)) << key;
+  return m.contains(key) ? m.at(key).get<double>() : std::nan("");
+}
+
+TEST(LocoMetricsTest, BaseMovingAtTheCommandHasNoErrorAndTravelsSpeedTimesTime) {
+  LocoMetrics metrics(kDt_s, settings());
+  const Turning base{0.4, 0.3, 0.5, 0.2};  // 0.5 m/s along a circle, turning at 0.5 rad/s
+  constexpr long kTicks = 2000;            // 4 s
+  for (long k = 0; k < kTicks; ++k) {
+    LocoTickInput in = trottingTick(k);
+    in.base_vel_cmd = {base.vx, base.vy, base.w};
+    base.fill(in);
+    metrics.update(in);
+  }
+  Metrics m;
+  metrics.write(m);
+  // Sum of chords of the arc: shorter than the arc by (w dt)^2 / 24 relative, 4e-8 m here.
+  EXPECT_NEAR(number(m, "base_travel_m"), 0.5 * (kTicks - 1) * kDt_s, 1e-6);
+  EXPECT_NEAR(number(m, "vel_track_err_mean_m_s"), 0.0, 1e-12);
+  EXPECT_NEAR(number(m, "vel_track_err_max_m_s"), 0.0, 1e-12);
+  EXPECT_NEAR(number(m, "yaw_rate_track_err_mean_rad_s"), 0.0, 1e-12);
+  // The command is set at the first tick: its first settle_s (500 ticks) are left out.
+  EXPECT_EQ(number(m, "steady_state_ticks"), kTicks - 500);
+}
+
+TEST(LocoMetricsTest, AKnownOffsetIsTheError) {
+  LocoMetrics metrics(kDt_s, settings());
+  // The base runs 0.03 m/s faster and 0.04 m/s to the left of the command, in its heading frame,
+  // and turns 0.02 rad/s slower.
+  const Turning base{0.53, 0.04, 0.28, -1.0};
+  for (long k = 0; k < 2000; ++k) {
+    LocoTickInput in = trottingTick(k);
+    in.base_vel_cmd = {0.5, 0.0, 0.3};
+    base.fill(in);
+    metrics.update(in);
+  }
+  Metrics m;
+  metrics.write(m);
+  EXPECT_NEAR(number(m, "vel_track_err_mean_m_s"), 0.05, 1e-12);
+  EXPECT_NEAR(number(m, "vel_track_err_max_m_s"), 0.05, 1e-12);
+  EXPECT_NEAR(number(m, "yaw_rate_track_err_mean_rad_s"), 0.02, 1e-12);
+  EXPECT_NEAR(number(m, "yaw_rate_track_err_max_rad_s"), 0.02, 1e-12);
+}
+
+TEST(LocoMetricsTest, AnOscillationOverOneGaitPeriodAveragesOut) {
+  LocoMetrics metrics(kDt_s, settings());
+  for (long k = 0; k < 2000; ++k) {
+    LocoTickInput in = trottingTick(k);
+    in.base_vel_cmd = {0.5, 0.0, 0.0};
+    // +-0.2 m/s forward surge and +-0.1 m/s sway at the gait's period, 0.1 rad/s yaw wobble.
+    const double phase = 2.0 * std::numbers::pi * in.t_s / kPeriod_s;
+    in.base_vel_xy_m_s = {0.5 + 0.2 * std::sin(phase), 0.1 * std::cos(phase)};
+    in.base_yaw_rate_rad_s = 0.1 * std::sin(phase);
+    metrics.update(in);
+  }
+  Metrics m;
+  metrics.write(m);
+  EXPECT_NEAR(number(m, "vel_track_err_max_m_s"), 0.0, 1e-12);
+  EXPECT_NEAR(number(m, "yaw_rate_track_err_max_rad_s"), 0.0, 1e-12);
+}
+
+// 6 s: 0.3 m/s, then 0.5 m/s from tick 1500 on; the base follows the new command 0.3 s late.
+void runCommandChange(LocoMetrics& metrics) {
+  constexpr long kChange = 1500, kLag = 150;
+  for (long k = 0; k < 3000; ++k) {
+    LocoTickInput in = trottingTick(k);
+    in.base_vel_cmd = {k < kChange ? 0.3 : 0.5, 0.0, 0.0};
+    in.base_vel_xy_m_s = {k < kChange + kLag ? 0.3 : 0.5, 0.0};
+    metrics.update(in);
+  }
+}
+
+TEST(LocoMetricsTest, TicksAfterACommandChangeAreLeftOut) {
+  LocoMetrics metrics(kDt_s, settings());
+  runCommandChange(metrics);
+  Metrics m;
+  metrics.write(m);
+  EXPECT_NEAR(number(m, "vel_track_err_max_m_s"), 0.0, 1e-12);
+  // 500 ticks (1 s) after the start and after the change are left out.
+  EXPECT_EQ(number(m, "steady_state_ticks"), 3000 - 2 * 500);
+}
+
+TEST(LocoMetricsTest, AShorterSettleTimeSeesTheLag) {
+  // The positive control of the test above: with 0.2 s of settling the lag is counted. The
+  // window must still hold a whole period after the change, so the first steady tick after it is
+  // 1500 + 299, whose average has 150 ticks at 0.3 and 150 at 0.5: an error of 0.1 m/s.
+  LocoMetricsSettings s = settings();
+  s.settle_s = 0.2;
+  LocoMetrics metrics(kDt_s, s);
+  runCommandChange(metrics);
+  Metrics m;
+  metrics.write(m);
+  EXPECT_NEAR(number(m, "vel_track_err_max_m_s"), 0.1, 1e-9);
+  EXPECT_EQ(number(m, "steady_state_ticks"), 3000 - 2 * 299);
+}
+
+TEST(LocoMetricsTest, TicksOutsideTheTrotAreLeftOut) {
+  LocoMetrics metrics(kDt_s, settings());
+  for (long k = 0; k < 3000; ++k) {
+    LocoTickInput in = trottingTick(k);
+    in.base_vel_cmd = {0.5, 0.0, 0.0};
+    // Stopping from 3 s to 3.2 s, with the base stopped: left out, and the window refills after.
+    const bool stopping = k >= 1500 && k < 1600;
+    in.trotting = !stopping;
+    in.base_vel_xy_m_s = {stopping ? 0.0 : 0.5, 0.0};
+    metrics.update(in);
+  }
+  Metrics m;
+  metrics.write(m);
+  EXPECT_NEAR(number(m, "vel_track_err_max_m_s"), 0.0, 1e-12);
+  EXPECT_EQ(number(m, "steady_state_ticks"), (1500 - 500) + (3000 - 1600 - 299));
+}
+
+TEST(LocoMetricsTest, NoSteadyTickLeavesTheMeansOut) {
+  LocoMetrics metrics(kDt_s, settings());
+  for (long k = 0; k < 400; ++k) {
+    LocoTickInput in = trottingTick(k);
+    in.base_vel_cmd = {0.5, 0.0, 0.0};
+    metrics.update(in);
+  }
+  Metrics m;
+  metrics.write(m);
+  EXPECT_FALSE(m.contains("vel_track_err_mean_m_s"));
+  EXPECT_FALSE(m.contains("yaw_rate_track_err_mean_rad_s"));
+  EXPECT_EQ(number(m, "steady_state_ticks"), 0);
+}
+
+TEST(LocoMetricsTest, AFootSliding2cmInOneStanceGives2cm) {
+  LocoMetrics metrics(kDt_s, settings());
+  // FL: stance 0.3 s sliding 0.1 m/s for 0.2 s (2 cm), swing 0.3 s, then stance 0.3 s sliding
+  // 0.05 m/s all along (1.5 cm). Without the restart at the second stance it would be 3.5 cm.
+  for (long k = 0; k < 450; ++k) {
+    LocoTickInput in = trottingTick(k);
+    const bool first_stance = k < 150, swing = k >= 150 && k < 300;
+    in.stance[0] = !swing;
+    in.foot_contact[0] = !swing;
+    in.foot_slide_m_s[0] = first_stance ? (k < 100 ? 0.1 : 0.0) : (swing ? 0.3 : 0.05);
+    metrics.update(in);
+  }
+  Metrics m;
+  metrics.write(m);
+  EXPECT_NEAR(number(m, "stance_slip_max_m"), 0.02, 1e-12);
+}
+
+TEST(LocoMetricsTest, SlidingIsCountedWhileInContactWhateverTheSchedule) {
+  LocoMetrics metrics(kDt_s, settings());
+  // HR drags on the ground for 50 ticks of its scheduled swing at 0.2 m/s (2 cm), after a clean
+  // stance: the drag belongs to the stance it left. Out of contact, sliding velocity is ignored.
+  for (long k = 0; k < 300; ++k) {
+    LocoTickInput in = trottingTick(k);
+    const bool swing = k >= 100 && k < 250;
+    in.stance[3] = !swing;
+    in.foot_contact[3] = !swing || k < 150;
+    in.foot_slide_m_s[3] = swing ? 0.2 : 0.0;
+    metrics.update(in);
+  }
+  Metrics m;
+  metrics.write(m);
+  EXPECT_NEAR(number(m, "stance_slip_max_m"), 0.02, 1e-12);
+}
+
+// FR's schedule: touchdown at tick 200 (0.4 s) and 500 (1.0 s). Its physical contact rises at the
+// ticks given (or stays in swing), with swings from 50 ticks before each scheduled touchdown.
+Metrics runTouchdowns(long rise1, long rise2) {
+  LocoMetrics metrics(kDt_s, settings());
+  for (long k = 0; k < 700; ++k) {
+    LocoTickInput in = trottingTick(k);
+    in.stance[1] = !((k >= 150 && k < 200) || (k >= 450 && k < 500));
+    in.scheduled_touchdown[1] = k == 200 || k == 500;
+    in.foot_contact[1] = !((k >= 150 && k < rise1) || (k >= 450 && k < rise2));
+    metrics.update(in);
+  }
+  Metrics m;
+  metrics.write(m);
+  return m;
+}
+
+TEST(LocoMetricsTest, ATouchdown10msLateGives10ms) {
+  const Metrics m = runTouchdowns(205, 500);  // 5 ticks late, then on time
+  EXPECT_NEAR(number(m, "touchdown_timing_err_max_s"), 0.010, 1e-12);
+  EXPECT_EQ(number(m, "scheduled_touchdown_count"), 2);
+  EXPECT_EQ(number(m, "late_touchdown_count"), 0);  // within the 20 ms tolerance
+}
+
+TEST(LocoMetricsTest, EarlyAndLateTouchdownsAreCounted) {
+  const Metrics m = runTouchdowns(188, 515);  // 24 ms early, 30 ms late
+  EXPECT_NEAR(number(m, "touchdown_timing_err_max_s"), 0.030, 1e-12);
+  EXPECT_EQ(number(m, "early_touchdown_count"), 1);
+  EXPECT_EQ(number(m, "late_touchdown_count"), 1);
+  EXPECT_EQ(number(m, "missed_touchdown_count"), 0);
+}
+
+TEST(LocoMetricsTest, ATouchdownThatNeverComesCountsAsTheWindow) {
+  // The second swing lasts past the end of the window (half a swing, 75 ticks) and longer.
+  const Metrics m = runTouchdowns(200, 600);
+  EXPECT_NEAR(number(m, "touchdown_timing_err_max_s"), 0.5 * kSwing_s, 1e-12);
+  EXPECT_EQ(number(m, "missed_touchdown_count"), 1);
+}
+
+TEST(LocoMetricsTest, TheNearestPhysicalTouchdownCounts) {
+  LocoMetrics metrics(kDt_s, settings());
+  // HL bounces: contact at 12 ms early, lost 2 ms later, back at 6 ms late. The nearest: 6 ms.
+  for (long k = 0; k < 400; ++k) {
+    LocoTickInput in = trottingTick(k);
+    in.stance[2] = !(k >= 150 && k < 200);
+    in.scheduled_touchdown[2] = k == 200;
+    in.foot_contact[2] = !(k >= 150 && k < 194) && !(k >= 195 && k < 203);
+    metrics.update(in);
+  }
+  Metrics m;
+  metrics.write(m);
+  EXPECT_NEAR(number(m, "touchdown_timing_err_max_s"), 0.006, 1e-12);
+}
+
+TEST(LocoMetricsTest, WritesNothingWithoutATrottingStack) {
+  LocoMetrics metrics(kDt_s, settings());
+  for (long k = 0; k < 100; ++k) {
+    LocoTickInput in;
+    in.t_s = k * kDt_s;
+    in.base_xy_m = {0.01 * k, 0.0};
+    metrics.update(in);
+  }
+  Metrics m;
+  metrics.write(m);
+  EXPECT_TRUE(m.empty());
+}
+
+TEST(LocoMetricsTest, EveryKeyWrittenIsInTheCatalogue) {
+  LocoMetrics metrics(kDt_s, settings());
+  for (long k = 0; k < 2000; ++k) {
+    LocoTickInput in = trottingTick(k);
+    in.scheduled_touchdown[0] = k == 1000;
+    metrics.update(in);
+  }
+  Metrics m;
+  metrics.write(m);
+  EXPECT_EQ(m.size(), 12u);
+  for (const auto& [key, value] : m.items()) {
+    const MetricInfo* info = findMetric(key);
+    ASSERT_NE(info, nullptr) << key;
+    EXPECT_EQ(info->type, MetricType::Number) << key;
+    EXPECT_TRUE(value.is_number()) << key;
+  }
+}
+
+TEST(LocoMetricsTest, ReadsTheBaseInTheWorldFrameAsMujocoDoes) {
+  const std::string models = QUADARM_MODELS_DIR;
+  const model::RobotModel robot(models + "/quadarm.xml");
+  sim::Simulation sim(models + "/scenes/flat.xml", sim::SimConfig{});
+  // Heading 2.5 rad (past pi/2, so a sign slip in the yaw shows), rolled 0.3 rad about its own x,
+  // so the base-frame angular velocity's z is not the world's.
+  constexpr double kYaw_rad = 2.5;
+  const Eigen::Quaterniond quat(Eigen::AngleAxisd(kYaw_rad, Eigen::Vector3d::UnitZ()) *
+                                Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()));
+  Eigen::Matrix<double, control::kNq, 1> q = robot.standPose();
+  q.segment<4>(3) << quat.w(), quat.x(), quat.y(), quat.z();
+  Eigen::Matrix<double, control::kNv, 1> v = Eigen::Matrix<double, control::kNv, 1>::Zero();
+  v.head<6>() << 0.2, -0.1, 0.05, 0.4, -0.5, 0.7;
+  sim.reset(q, v);
+  control::TrackingDiagnostics tracking;
+  tracking.loco = true;
+  tracking.gait_mode = "Trotting";
+  tracking.scheduled_touchdown[2] = true;
+  control::OperatorCommand op;
+  op.base_velocity = {0.3, 0.1, -0.2};
+  const LocoTickInput in = locoTickInput(sim, sim.state(), op, &tracking);
+
+  // MuJoCo's own velocity of the trunk's frame (XBODY: at its origin, not its CoM):
+  // [angular; linear], world frame.
+  const int trunk = mj_name2id(&sim.mjmodel(), mjOBJ_BODY, "trunk");
+  mjtNum vel[6];
+  mj_objectVelocity(&sim.mjmodel(), &sim.mjdata(), mjOBJ_XBODY, trunk, vel, 0);
+  EXPECT_NEAR(in.base_yaw_rad, kYaw_rad, 1e-12);
+  EXPECT_NEAR(in.base_yaw_rate_rad_s, vel[2], 1e-12);
+  EXPECT_NEAR(in.base_vel_xy_m_s.x(), vel[3], 1e-12);
+  EXPECT_NEAR(in.base_vel_xy_m_s.y(), vel[4], 1e-12);
+  EXPECT_EQ(in.base_xy_m, q.head<2>());
+  EXPECT_EQ(in.base_vel_cmd, op.base_velocity);
+  EXPECT_TRUE(in.loco);
+  EXPECT_TRUE(in.trotting);
+  EXPECT_TRUE(in.scheduled_touchdown[2]);
+
+  const LocoTickInput without = locoTickInput(sim, sim.state(), op, nullptr);
+  EXPECT_FALSE(without.loco);
+  EXPECT_FALSE(without.trotting);
+}
+
+TEST(LocoMetricsTest, RefusesBadSettings) {
+  LocoMetricsSettings s = settings();
+  s.gait_period_s = 0.0;
+  EXPECT_THROW(LocoMetrics(kDt_s, s), std::invalid_argument);
+  EXPECT_THROW(LocoMetrics(std::nan(""), settings()), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace quadarm::app
