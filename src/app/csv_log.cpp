@@ -1,8 +1,11 @@
 #include "quadarm/app/csv_log.h"
 
+#include <cstring>
 #include <string>
 
 #include <Eigen/Geometry>
+
+#include "quadarm/plan/gait.h"
 
 namespace quadarm::app {
 namespace {
@@ -12,11 +15,25 @@ const char* const kBaseQ[7] = {"base_x_m", "base_y_m", "base_z_m", "base_qw",
 const char* const kBaseV[6] = {"base_vx_m_s",   "base_vy_m_s",   "base_vz_m_s",
                                "base_wx_rad_s", "base_wy_rad_s", "base_wz_rad_s"};
 
+// The gait mode as a number, so that every column is numeric: Standing 0, Trotting 1, Stopping 2,
+// anything else -1.
+int gaitModeCode(const char* mode) {
+  if (mode == nullptr) return -1;
+  const plan::GaitMode modes[] = {plan::GaitMode::Standing, plan::GaitMode::Trotting,
+                                  plan::GaitMode::Stopping};
+  for (int i = 0; i < 3; ++i) {
+    if (std::strcmp(mode, plan::toString(modes[i])) == 0) return i;
+  }
+  return -1;
+}
+
 }  // namespace
 
 CsvLog::CsvLog(const std::string& path, const model::RobotModel& model,
                const control::TrackingDiagnostics* tracking)
-    : file_(path, "--log"), tracking_(tracking != nullptr) {
+    : file_(path, "--log"),
+      tracking_(tracking != nullptr),
+      loco_(tracking != nullptr && tracking->loco) {
   std::ofstream& out = file_.stream();
   out << "t_s";
   for (const char* c : kBaseQ) out << ',' << c;
@@ -51,12 +68,32 @@ CsvLog::CsvLog(const std::string& path, const model::RobotModel& model,
     out << ",ee_cmd_vx_m_s,ee_cmd_vy_m_s,ee_cmd_vz_m_s,ee_ref_vx_m_s,ee_ref_vy_m_s,ee_ref_vz_m_s"
            ",ee_refused_m,ee_refused_rad,ee_at_boundary";
   }
+  if (loco_) {
+    out << ",gait_mode";
+    for (const char* kind : {"stance", "scheduled_touchdown", "contact"}) {
+      for (int f = 0; f < control::kNumFeet; ++f) out << ',' << kind << '_' << model::kFootNames[f];
+    }
+    out << ",base_cmd_vx_m_s,base_cmd_vy_m_s,base_cmd_wz_rad_s"
+           ",base_avg_vx_m_s,base_avg_vy_m_s,base_avg_wz_rad_s,vel_steady,yaw_ref_rad";
+    for (const char* quantity : {"com_ref", "com"}) {
+      for (const char* axis : {"x", "y", "z"}) out << ',' << quantity << '_' << axis << "_m";
+      for (const char* axis : {"vx", "vy", "vz"}) out << ',' << quantity << '_' << axis << "_m_s";
+    }
+    out << ",zmp_x_m,zmp_y_m";
+    for (const char* quantity : {"foothold", "foot_ref"}) {
+      for (int f = 0; f < control::kNumFeet; ++f) {
+        for (const char* axis : {"x", "y", "z"})
+          out << ',' << quantity << '_' << model::kFootNames[f] << '_' << axis << "_m";
+      }
+    }
+  }
   out << '\n';
 }
 
 void CsvLog::write(const control::RobotState& state, const control::JointCommand& command,
                    const control::JointCommand::JointVector& applied_tau_Nm, double tick_us,
-                   const control::TrackingDiagnostics* tracking, const LimitTick& limits) {
+                   const control::TrackingDiagnostics* tracking, const LimitTick& limits,
+                   const LocoTick& loco) {
   std::ofstream& out = file_.stream();
   out << state.t_s;
   for (int i = 0; i < control::kNq; ++i) out << ',' << state.q[i];
@@ -94,6 +131,24 @@ void CsvLog::write(const control::RobotState& state, const control::JointCommand
     for (int i = 0; i < 3; ++i) out << ',' << tracking->ee_ref_twist[i];
     out << ',' << tracking->ee_refused_m << ',' << tracking->ee_refused_rad << ','
         << tracking->ee_at_boundary;
+    if (loco_) {
+      out << ',' << gaitModeCode(tracking->gait_mode);
+      for (const auto* flags :
+           {&tracking->stance, &tracking->scheduled_touchdown, &loco.foot_contact}) {
+        for (bool flag : *flags) out << ',' << flag;
+      }
+      for (int i = 0; i < 3; ++i) out << ',' << tracking->base_vel_cmd[i];
+      for (int i = 0; i < 3; ++i) out << ',' << loco.vel_avg[i];
+      out << ',' << loco.steady << ',' << tracking->yaw_ref_rad;
+      // position() writes any 3-vector as three columns.
+      position(tracking->com_ref_pos_m);
+      position(tracking->com_ref_vel_m_s);
+      position(tracking->com_pos_m);
+      position(tracking->com_vel_m_s);
+      out << ',' << tracking->zmp_m.x() << ',' << tracking->zmp_m.y();
+      for (const Eigen::Vector3d& p : tracking->foothold_m) position(p);
+      for (const Eigen::Vector3d& p : tracking->foot_ref_pos_m) position(p);
+    }
   }
   out << '\n';
 }

@@ -13,6 +13,7 @@
 #include "quadarm/app/csv_log.h"
 #include "quadarm/app/input_error.h"
 #include "quadarm/app/limit_metrics.h"
+#include "quadarm/app/loco_metrics.h"
 #include "quadarm/app/output_file.h"
 #include "quadarm/app/random_teleop.h"
 #include "quadarm/app/scenario_setup.h"
@@ -158,6 +159,7 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
     if (e.kind == TimelineEvent::Kind::Push) push_starts_s.push_back(e.push.start_s);
   }
   LimitMetrics limit_metrics(robot, push_starts_s);
+  LocoMetrics loco_metrics(sim.controlPeriod_s());
   std::unique_ptr<TrackingMetrics> tracking_metrics;
   const Clock::time_point start = Clock::now();
   Clock::time_point last_progress = start;
@@ -170,6 +172,8 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
     tick_us.push_back(seconds(Clock::now() - t0) * 1e6);
     tick_cpu_us.push_back(threadCpuTime_us() - cpu0_us);
     const LimitTick& limit_tick = limit_metrics.update(sim, state, command, controller->tracking());
+    const LocoTick& loco_tick =
+        loco_metrics.update(locoTickInput(sim, state, op, controller->tracking()));
     if (const control::TrackingDiagnostics* tracking = controller->tracking()) {
       if (!tracking_metrics) {
         tracking_metrics = std::make_unique<TrackingMetrics>(robot);
@@ -183,7 +187,7 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
     const bool upright = sim.stepControlPeriod(command);
     if (log)
       log->write(state, command, sim.appliedTorque(), tick_us.back(), controller->tracking(),
-                 limit_tick);
+                 limit_tick, loco_tick);
     for (RunObserver* o : options.observers) o->onControlPeriod(sim, *controller);
     if (options.progress != nullptr && seconds(Clock::now() - last_progress) > kProgressEvery_s) {
       last_progress = Clock::now();
@@ -234,6 +238,7 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
   m["base_tilt_max_rad"] = tilt_max_rad;
   limit_metrics.write(m);
   if (tracking_metrics) tracking_metrics->write(m);
+  loco_metrics.write(m);  // only when the controller ran a trotting stack
   result.failed_expectations = checkExpectations(scenario.expect, m);
 
   if (log) log->commit();

@@ -2,11 +2,13 @@
 // The run's CSV log, one row per control tick: time, q (25), v (24), the applied torque, the
 // command's references (feed-forward torque, q_ref, qd_ref), the controller's compute time, and,
 // for a tracking controller, the end-effector and base references and measurements (position and
-// orientation as a rotation vector, world frame) and the planned contact forces. The header names
-// every column with its unit.
+// orientation as a rotation vector, world frame) and the planned contact forces; for a trotting
+// stack also its gait, CoM, command and footholds, and the period-averaged base velocity of the
+// trotting metrics. The header names every column with its unit.
 #include <string>
 
 #include "quadarm/app/limit_metrics.h"
+#include "quadarm/app/loco_metrics.h"
 #include "quadarm/app/output_file.h"
 #include "quadarm/control/controller.h"
 #include "quadarm/control/joint_command.h"
@@ -18,17 +20,21 @@ namespace quadarm::app {
 class CsvLog {
  public:
   // `tracking`: the controller's diagnostics, or nullptr for a controller without (adds those
-  // columns, with one slack column per HQP level named after it).
+  // columns, with one slack column per HQP level named after it). The trotting columns are added
+  // when `tracking->loco` is already true here, before the first tick: a trotting stack says so
+  // from its construction.
   CsvLog(const std::string& path, const model::RobotModel& model,
          const control::TrackingDiagnostics* tracking);
   void write(const control::RobotState& state, const control::JointCommand& command,
              const control::JointCommand::JointVector& applied_tau_Nm, double tick_us,
-             const control::TrackingDiagnostics* tracking, const LimitTick& limits);
+             const control::TrackingDiagnostics* tracking, const LimitTick& limits,
+             const LocoTick& loco);
   void commit() { file_.commit(); }
 
  private:
   OutputFile file_;
   bool tracking_;
+  bool loco_;
 };
 
 }  // namespace quadarm::app
