@@ -32,8 +32,20 @@ int gaitModeCode(const char* mode) {
 CsvLog::CsvLog(const std::string& path, const model::RobotModel& model,
                const control::TrackingDiagnostics* tracking)
     : file_(path, "--log"),
-      tracking_(tracking != nullptr),
-      loco_(tracking != nullptr && tracking->loco) {
+      model_(model),
+      header_tracking_(tracking),
+      tracking_(tracking != nullptr) {}
+
+void CsvLog::commit() {
+  if (!header_written_) writeHeader();
+  file_.commit();
+}
+
+void CsvLog::writeHeader() {
+  header_written_ = true;
+  const model::RobotModel& model = model_;
+  const control::TrackingDiagnostics* tracking = header_tracking_;
+  loco_ = tracking != nullptr && tracking->loco;
   std::ofstream& out = file_.stream();
   out << "t_s";
   for (const char* c : kBaseQ) out << ',' << c;
@@ -94,6 +106,7 @@ void CsvLog::write(const control::RobotState& state, const control::JointCommand
                    const control::JointCommand::JointVector& applied_tau_Nm, double tick_us,
                    const control::TrackingDiagnostics* tracking, const LimitTick& limits,
                    const LocoTick& loco) {
+  if (!header_written_) writeHeader();
   std::ofstream& out = file_.stream();
   out << state.t_s;
   for (int i = 0; i < control::kNq; ++i) out << ',' << state.q[i];

@@ -46,13 +46,18 @@ struct Table {
   }
 };
 
-// Writes one row with the given diagnostics and reads the file back.
-Table writeOneRow(const control::TrackingDiagnostics& tracking, const LocoTick& loco) {
+// Opens a log on diagnostics that read `at_open`, then writes one row after the controller's first
+// tick changed them to `at_first_tick` (the log holds the controller's live object), and reads the
+// file back.
+Table writeOneRow(const control::TrackingDiagnostics& at_open,
+                  const control::TrackingDiagnostics& at_first_tick, const LocoTick& loco) {
   const std::string path = (std::filesystem::temp_directory_path() /
                             ("csv_log_test_" + std::to_string(::getpid()) + ".csv"))
                                .string();
+  control::TrackingDiagnostics tracking = at_open;
   {
     CsvLog log(path, robot(), &tracking);
+    tracking = at_first_tick;
     log.write(control::RobotState{}, control::JointCommand{},
               control::JointCommand::JointVector::Zero(), 1.0, &tracking, LimitTick{}, loco);
     log.commit();
@@ -81,7 +86,7 @@ TEST(CsvLogTest, ATrottingStackGetsItsColumnsWithTheirValues) {
   loco.vel_avg = {0.45, 0.02, 0.25};
   loco.steady = true;
   loco.foot_contact = {true, false, true, true};
-  const Table t = writeOneRow(tracking, loco);
+  const Table t = writeOneRow(tracking, tracking, loco);
   EXPECT_EQ(t.row.size(), t.header.size());
   EXPECT_EQ(t.at("gait_mode"), 1.0);
   EXPECT_EQ(t.at("stance_FL"), 1.0);
@@ -101,9 +106,19 @@ TEST(CsvLogTest, ATrottingStackGetsItsColumnsWithTheirValues) {
   EXPECT_EQ(t.at("foot_ref_FR_z_m"), 0.08);
 }
 
+TEST(CsvLogTest, TheHeaderFollowsWhatTheFirstTickReported) {
+  // A trotting stack that says `loco` only from its first tick on.
+  control::TrackingDiagnostics first_tick;
+  first_tick.loco = true;
+  first_tick.gait_mode = "Stopping";
+  const Table t = writeOneRow(control::TrackingDiagnostics{}, first_tick, LocoTick{});
+  EXPECT_EQ(t.row.size(), t.header.size());
+  EXPECT_EQ(t.at("gait_mode"), 2.0);
+}
+
 TEST(CsvLogTest, OtherControllersHaveNoTrottingColumns) {
   const control::TrackingDiagnostics tracking;  // loco false: a manipulation stack
-  const Table t = writeOneRow(tracking, LocoTick{});
+  const Table t = writeOneRow(tracking, tracking, LocoTick{});
   EXPECT_EQ(t.row.size(), t.header.size());
   EXPECT_TRUE(t.has("ee_at_boundary"));
   EXPECT_FALSE(t.has("gait_mode"));

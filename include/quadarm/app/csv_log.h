@@ -20,21 +20,27 @@ namespace quadarm::app {
 class CsvLog {
  public:
   // `tracking`: the controller's diagnostics, or nullptr for a controller without (adds those
-  // columns, with one slack column per HQP level named after it). The trotting columns are added
-  // when `tracking->loco` is already true here, before the first tick: a trotting stack says so
-  // from its construction.
+  // columns, with one slack column per HQP level named after it). The file is opened here (a bad
+  // path fails before the run); the header is written with the first row, so that the trotting
+  // columns are there when the controller reported `loco` on its first tick. `model` and
+  // `tracking` must outlive the log.
   CsvLog(const std::string& path, const model::RobotModel& model,
          const control::TrackingDiagnostics* tracking);
   void write(const control::RobotState& state, const control::JointCommand& command,
              const control::JointCommand::JointVector& applied_tau_Nm, double tick_us,
              const control::TrackingDiagnostics* tracking, const LimitTick& limits,
              const LocoTick& loco);
-  void commit() { file_.commit(); }
+  void commit();
 
  private:
+  void writeHeader();
+
   OutputFile file_;
+  const model::RobotModel& model_;
+  const control::TrackingDiagnostics* header_tracking_;
   bool tracking_;
-  bool loco_;
+  bool loco_ = false;
+  bool header_written_ = false;
 };
 
 }  // namespace quadarm::app
