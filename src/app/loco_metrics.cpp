@@ -41,6 +41,14 @@ void consider(Pending& p, double error_s) {
 
 }  // namespace
 
+LocoMetricsSettings locoMetricsSettings(const plan::GaitParams& gait) {
+  LocoMetricsSettings s;
+  s.gait_period_s = gait.period_s;
+  s.swing_s = gait.period_s * (1.0 - gait.duty_factor);
+  s.touchdown_tolerance_s = gait.contact_ramp_ticks * gait.control_period_s;
+  return s;
+}
+
 LocoTickInput locoTickInput(const sim::Simulation& sim, const control::RobotState& state,
                             const control::OperatorCommand& op,
                             const control::TrackingDiagnostics* tracking) {

@@ -112,9 +112,9 @@ const std::vector<MetricInfo>& metricCatalogue() {
        "largest time between a scheduled touchdown and the nearest physical one (s)"},
       {"scheduled_touchdown_count", MetricType::Number, "scheduled touchdowns timed"},
       {"early_touchdown_count", MetricType::Number,
-       "scheduled touchdowns the foot reached more than 20 ms early"},
+       "scheduled touchdowns the foot reached early by more than the contact ramp"},
       {"late_touchdown_count", MetricType::Number,
-       "scheduled touchdowns the foot reached more than 20 ms late"},
+       "scheduled touchdowns the foot reached late by more than the contact ramp"},
       {"missed_touchdown_count", MetricType::Number,
        "scheduled touchdowns with no physical touchdown within half a swing"},
   };

@@ -346,6 +346,20 @@ TEST(LocoMetricsTest, ReadsTheBaseInTheWorldFrameAsMujocoDoes) {
   EXPECT_FALSE(without.trotting);
 }
 
+TEST(LocoMetricsTest, SettingsFollowTheGait) {
+  const LocoMetricsSettings defaults;
+  const LocoMetricsSettings from_default_gait = locoMetricsSettings(plan::GaitParams{});
+  EXPECT_DOUBLE_EQ(from_default_gait.gait_period_s, defaults.gait_period_s);
+  EXPECT_DOUBLE_EQ(from_default_gait.swing_s, defaults.swing_s);
+  EXPECT_DOUBLE_EQ(from_default_gait.touchdown_tolerance_s, defaults.touchdown_tolerance_s);
+  EXPECT_DOUBLE_EQ(from_default_gait.settle_s, defaults.settle_s);
+  // A 0.5 s trot with duty 0.6 and 20-tick ramps at 500 Hz: 0.2 s swings, 40 ms of ramp.
+  const LocoMetricsSettings s = locoMetricsSettings({0.5, 0.6, {0.0, 0.5, 0.5, 0.0}, 0.002, 20});
+  EXPECT_DOUBLE_EQ(s.gait_period_s, 0.5);
+  EXPECT_NEAR(s.swing_s, 0.2, 1e-15);
+  EXPECT_NEAR(s.touchdown_tolerance_s, 0.04, 1e-15);
+}
+
 TEST(LocoMetricsTest, RefusesBadSettings) {
   LocoMetricsSettings s = settings();
   s.gait_period_s = 0.0;

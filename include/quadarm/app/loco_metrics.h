@@ -28,19 +28,24 @@
 
 namespace quadarm::app {
 
+// The defaults are those of plan::GaitParams{}; a run passes its controller's gait through
+// locoMetricsSettings().
 struct LocoMetricsSettings {
   // After each change of the commanded base velocity, ticks within this time are not steady
   // state (the first step after a change: the trot accelerates).
   double settle_s = 1.0;
   // The window of the moving average of the actual velocity: one gait period.
-  double gait_period_s = plan::GaitParams{}.period_s;
+  double gait_period_s = 0.6;
   // One swing's duration; a scheduled touchdown is matched to a physical one within half of it.
-  double swing_s = plan::GaitParams{}.period_s * (1.0 - plan::GaitParams{}.duty_factor);
-  // A touchdown this much before (after) its scheduled time counts as early (late): the length of
-  // the gait's default contact-force ramp (10 ticks at 500 Hz), over which the controller expects
-  // the contact to come in.
+  double swing_s = 0.3;
+  // A touchdown this much before (after) its scheduled time counts as early (late): the gait's
+  // contact-force ramp, over which the controller expects the contact to come in.
   double touchdown_tolerance_s = 0.02;
 };
+
+// The settings for a trot on `gait`: its period, its swing (period x (1 - duty factor)) and its
+// contact ramp (ticks x control period), with the default settle_s.
+LocoMetricsSettings locoMetricsSettings(const plan::GaitParams& gait);
 
 // One control tick as the metrics see it, world frame unless said otherwise.
 struct LocoTickInput {
