@@ -30,7 +30,7 @@ add_dependencies(fuzz_tests quadarm hqp_solve)
 
 # The paper's experiments as closed-loop checks: each scenario's own `expect` block decides.
 foreach(scenario stand manip_teleop manip_reach_ground manip_reach_far manip_fast manip_payload
-                 manip_push trot_flat)
+                 manip_push trot_flat trot_push)
   add_test(NAME scenario_${scenario}
            COMMAND quadarm run ${PROJECT_SOURCE_DIR}/scenarios/${scenario}.yaml --headless)
 endforeach()
@@ -38,6 +38,11 @@ endforeach()
 foreach(seed 1 2)
   add_test(NAME scenario_manip_soak_20s_seed${seed}
            COMMAND quadarm run ${PROJECT_SOURCE_DIR}/scenarios/manip_soak.yaml --headless
+                   --duration 20 --seed ${seed})
+endforeach()
+foreach(seed 1 2)
+  add_test(NAME scenario_trot_soak_20s_seed${seed}
+           COMMAND quadarm run ${PROJECT_SOURCE_DIR}/scenarios/trot_soak.yaml --headless
                    --duration 20 --seed ${seed})
 endforeach()
 add_test(NAME scenario_manip_abuse_20s

@@ -159,7 +159,8 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
     if (e.kind == TimelineEvent::Kind::Push) push_starts_s.push_back(e.push.start_s);
   }
   LimitMetrics limit_metrics(robot, push_starts_s);
-  LocoMetrics loco_metrics(sim.controlPeriod_s());
+  LocoMetrics loco_metrics(sim.controlPeriod_s(),
+                           locoMetricsSettings(scenario.controller.trot.gait));
   std::unique_ptr<TrackingMetrics> tracking_metrics;
   const Clock::time_point start = Clock::now();
   Clock::time_point last_progress = start;

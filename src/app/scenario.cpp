@@ -83,10 +83,14 @@ void readWbc(const YamlReader& in, const YAML::Node& node, wbc::ManipulationConf
 
 void readTrot(const YamlReader& in, const YAML::Node& node, wbc::TrotConfig& out) {
   const std::string f = "controller.trot";
-  in.requireMap(
-      node, f,
-      {"period_s", "duty_factor", "swing_height_m", "contact_ramp_ticks", "max_step_m",
-       "foot_reach_radius_m", "velocity_weight", "step_weight", "velocity_feedback_gain"});
+  in.requireMap(node, f,
+                {"period_s", "duty_factor", "swing_height_m", "contact_ramp_ticks", "max_step_m",
+                 "foot_reach_radius_m", "velocity_weight", "step_weight", "velocity_feedback_gain",
+                 "replan_velocity_error_m_s"});
+  if (node["replan_velocity_error_m_s"]) {
+    out.replan_velocity_error_m_s =
+        in.number(node["replan_velocity_error_m_s"], f + ".replan_velocity_error_m_s", 0.01, 100.0);
+  }
   if (node["velocity_feedback_gain"]) {
     out.velocity_feedback_gain =
         in.number(node["velocity_feedback_gain"], f + ".velocity_feedback_gain", 0.0, 1.0);

@@ -80,6 +80,7 @@ void TrotStack::reset(const model::RobotDynamics& dyn, const model::VectorQ& q) 
   const double yaw = yawOf(dyn.base_R);
   mpc_.reset(t_s_, dyn.com_pos_m, yaw);
   command_.setZero();
+  shaped_command_.setZero();
   velocity_bias_.setZero();
   have_plan_ = false;
   previous_plan_command_.setZero();
@@ -129,6 +130,8 @@ void TrotStack::updateVelocityBias(const model::RobotDynamics& dyn) {
   dyaw = std::atan2(std::sin(dyaw), std::cos(dyaw));
   Eigen::Vector3d error;
   error << plan_command_.head<2>() - v_heading, plan_command_.z() - dyaw / elapsed_s;
+  // An offset is small: a larger error is a transient (a push, a stop), not one to learn.
+  if (error.head<2>().norm() > config_.velocity_feedback_max_error_m_s) return;
   velocity_bias_ += config_.velocity_feedback_gain * error;
   for (int i = 0; i < 3; ++i) {
     velocity_bias_[i] =
@@ -185,9 +188,19 @@ PointReference TrotStack::swingReference(int foot) const {
 
 void TrotStack::updateContacts(const model::RobotDynamics& dyn, const control::OperatorCommand& op,
                                Contacts& contacts) {
-  const Eigen::Vector3d& cmd = op.base_velocity;
-  const bool commanded = cmd.allFinite() && (cmd.head<2>().norm() > config_.walk_threshold_m_s ||
-                                             std::abs(cmd.z()) > config_.walk_threshold_rad_s);
+  // The command the gait and the MPC follow: the operator's, with its acceleration limited, so
+  // that a joystick step becomes a ramp the LIP plan can follow without overshooting.
+  const Eigen::Vector3d& raw = op.base_velocity;
+  const Eigen::Vector3d target = raw.allFinite() ? raw : Eigen::Vector3d::Zero();
+  const double dt = config_.control_dt_s;
+  for (int i = 0; i < 3; ++i) {
+    const double step =
+        (i < 2 ? config_.command_acc_max_m_s2 : config_.command_yaw_acc_max_rad_s2) * dt;
+    shaped_command_[i] += std::clamp(target[i] - shaped_command_[i], -step, step);
+  }
+  const Eigen::Vector3d& cmd = shaped_command_;
+  const bool commanded = cmd.head<2>().norm() > config_.walk_threshold_m_s ||
+                         std::abs(cmd.z()) > config_.walk_threshold_rad_s;
   command_ = commanded ? cmd : Eigen::Vector3d::Zero();
   const bool moving = dyn.com_vel_m_s.head<2>().norm() > config_.stop_speed_m_s ||
                       std::abs(baseYawRate_rad_s(dyn)) > config_.stop_yaw_rate_rad_s;

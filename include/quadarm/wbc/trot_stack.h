@@ -79,6 +79,12 @@ struct TrotConfig : CoreConfig {
   double replan_velocity_error_m_s = 0.15;
   double retarget_max_phase = 0.7;
   double velocity_feedback_gain = 0.3;
+  double velocity_feedback_max_error_m_s = 0.1;  // steps off by more teach the bias nothing
+  // The operator's base velocity reaches the MPC through an acceleration limit: from rest to
+  // 0.5 m/s in 0.5 s. A step to 0.43 m/s while turning at 0.57 rad/s overshot to 0.65 m/s, where
+  // the step bound saturated and the trot ran away.
+  double command_acc_max_m_s2 = 1.0;
+  double command_yaw_acc_max_rad_s2 = 2.0;
   Eigen::Vector3d velocity_bias_max{0.08, 0.0, 0.2};  // m/s, m/s, rad/s
 };
 
@@ -125,6 +131,7 @@ class TrotStack final : public TaskStack {
   long mid_step_replans_ = 0;
   std::array<bool, control::kNumFeet> scheduled_touchdown_{};
   double t_s_ = 0.0;
+  Eigen::Vector3d shaped_command_ = Eigen::Vector3d::Zero();  // the acceleration-limited one
   Eigen::Vector3d command_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d velocity_bias_ = Eigen::Vector3d::Zero();  // added to the MPC's command
   // The last replan: time, CoM, base yaw and the command it planned for.
