@@ -32,14 +32,15 @@ struct TrotConfig : CoreConfig {
   // 20 ticks: the force bound rises by 15 N a tick; with 10 ticks a landing foot's force, which
   // follows its bound, stepped the leg's torques by up to 15 % of their limits each tick.
   plan::GaitParams gait{0.6, 0.6, {0.0, 0.5, 0.5, 0.0}, 0.002, 20};
-  // step_duration_s is set to half the gait period. Steps of up to 0.2 m along x and across,
+  // step_duration_s is set to half the gait period. Steps of up to 0.25 m along x and 0.2 across,
   // footholds within 0.2 m of the nominal: METHOD.md's 0.15 / 0.10 and 0.15 leave no margin at
   // 0.5 m/s forward (0.15 m a step), none to correct with at 0.3 m/s sideways (the lateral trot
   // diverged and fell), and too little for a 100 N x 0.1 s side push (0.33 m/s; it fell with
-  // 0.15 m, recovers in two steps with 0.2 m).
+  // 0.15 m, recovers in two steps with 0.2 m); 0.25 along x lets the MPC brake from the
+  // overshoot of a fast start while turning (0.2: the speed ran away to 1 m/s in trot_soak seed 1).
   plan::LipMpcParams mpc = [] {
     plan::LipMpcParams p;
-    p.max_step_m = {0.2, 0.2};
+    p.max_step_m = {0.25, 0.2};
     p.foot_reach_radius_m = 0.2;
     return p;
   }();
