@@ -135,7 +135,7 @@ qp::QpStatus LipMpc::replan(const LipMpcInput& in) {
   if (!finite || stance_count == 0 || in.remaining_step_s < 0.0) return qp::QpStatus::InvalidInput;
 
   // The heading frame: the yaw reference carried on from the last plan.
-  yaw_plan_ = yaw_rad(in.t_s);
+  yaw_plan_ = std::isfinite(in.heading_yaw_rad) ? in.heading_yaw_rad : yaw_rad(in.t_s);
   yaw_rate_ = in.command.z();
   t_plan_ = in.t_s;
   const Eigen::Matrix2d R0 = yawRotation(yaw_plan_);

@@ -79,6 +79,8 @@ void TrotStack::reset(const model::RobotDynamics& dyn, const model::VectorQ& q) 
   }
   const double yaw = yawOf(dyn.base_R);
   mpc_.reset(t_s_, dyn.com_pos_m, yaw);
+  yaw_ref_rad_ = yaw;
+  yaw_rate_ref_rad_s_ = 0.0;
   command_.setZero();
   shaped_command_.setZero();
   velocity_bias_.setZero();
@@ -148,6 +150,7 @@ void TrotStack::replan(const model::RobotDynamics& dyn) {
   for (int f = 0; f < kNumFeet; ++f) mpc_in_.foot_pos_m[f] = dyn.foot_pos_m[f];
   const bool commanded = command_.squaredNorm() > 0.0;
   mpc_in_.command = commanded ? Eigen::Vector3d(command_ + velocity_bias_) : command_;
+  mpc_in_.heading_yaw_rad = yaw_ref_rad_;
   mpc_.replan(mpc_in_);  // on a failed QP the MPC holds its ZMP (no stepping on): still safe
   have_plan_ = true;
   plan_t_s_ = t_s_;
@@ -225,7 +228,7 @@ void TrotStack::updateContacts(const model::RobotDynamics& dyn, const control::O
   if (before != plan::GaitMode::Standing && gait_.mode() == plan::GaitMode::Standing) {
     // Stood still: the yaw reference stops where it is (the last plan may still carry a yaw
     // rate, and no touchdown will replan it).
-    mpc_.reset(t_s_, dyn.com_pos_m, mpc_.yaw_rad(t_s_));
+    mpc_.reset(t_s_, dyn.com_pos_m, yaw_ref_rad_);
   }
   for (int f = 0; f < kNumFeet; ++f) {
     const plan::FootGait& g = gait_.foot(f);
@@ -265,10 +268,16 @@ void TrotStack::updateComReference(const model::RobotDynamics& dyn) {
 void TrotStack::updateLevels(const TickContext& tick, std::span<qp::Task> levels) {
   const model::RobotDynamics& dyn = tick.dyn;
   updateComReference(dyn);
-  const double yaw = mpc_.yaw_rad(t_s_);
-  orientation_ref_.R = yawMatrix(yaw);
-  orientation_ref_.omega_rad_s = Eigen::Vector3d{
-      0.0, 0.0, gait_.mode() == plan::GaitMode::Standing ? 0.0 : mpc_.yawRate_rad_s()};
+  // The yaw reference integrates the shaped command every tick (not the yaw rate the MPC held
+  // since its last replan): a rate stepping at a replan stepped the yaw torque, up to a hip's
+  // limit in one tick.
+  const double rate = gait_.mode() == plan::GaitMode::Standing ? 0.0 : command_.z();
+  const double dt = config_.control_dt_s;
+  orientation_ref_.alpha_rad_s2 = Eigen::Vector3d{0.0, 0.0, (rate - yaw_rate_ref_rad_s_) / dt};
+  yaw_rate_ref_rad_s_ = rate;
+  yaw_ref_rad_ += rate * dt;
+  orientation_ref_.R = yawMatrix(yaw_ref_rad_);
+  orientation_ref_.omega_rad_s = Eigen::Vector3d{0.0, 0.0, rate};
   for (int f = 0; f < kNumFeet; ++f) {
     if (tick.contacts.stance[f]) {
       foot_ref_[f] = PointReference{};

@@ -19,6 +19,7 @@
 // - 2 R D' e p_0 (the 2 on both, or the optimum tracks twice the command). Solved with
 // qp::DenseQpSolver. See docs/planning.md.
 #include <array>
+#include <limits>
 
 #include <Eigen/Core>
 
@@ -64,6 +65,10 @@ struct LipMpcInput {
   double remaining_step_s = 0.0;            // until the end of the current step (s)
   // [vx, vy] in the heading frame (m/s), yaw rate (rad/s): control::OperatorCommand::base_velocity.
   Eigen::Vector3d command = Eigen::Vector3d::Zero();
+  // The heading (yaw) the plan starts from (rad); NaN: the MPC's own yaw reference, integrated
+  // from the commanded yaw rates of its replans. A caller that shapes the yaw rate between
+  // replans passes its own reference, so the footholds turn with the body's.
+  double heading_yaw_rad = std::numeric_limits<double>::quiet_NaN();
 };
 
 // CoM reference for the WBC's momentum task, world frame.

@@ -133,6 +133,7 @@ class TrotStack final : public TaskStack {
   std::array<bool, control::kNumFeet> scheduled_touchdown_{};
   double t_s_ = 0.0;
   Eigen::Vector3d shaped_command_ = Eigen::Vector3d::Zero();  // the acceleration-limited one
+  double yaw_ref_rad_ = 0.0, yaw_rate_ref_rad_s_ = 0.0;       // the base's yaw reference
   Eigen::Vector3d command_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d velocity_bias_ = Eigen::Vector3d::Zero();  // added to the MPC's command
   // The last replan: time, CoM, base yaw and the command it planned for.
