@@ -6,12 +6,14 @@ import math
 import os
 import unittest
 
-from tool_support import CLI, PLOT_RUN, STAND, is_png, read_png, run, temp_dir, temp_dir_for_class
+from tool_support import CLI, PLOT_RUN, STAND, TROT_FLAT, is_png, read_png, run, temp_dir, temp_dir_for_class
 
 FIGURES = ("ee_position.png", "base_position.png", "tracking_errors.png", "contact_forces.png",
            "gait.png", "torques.png", "tick_times.png")
 # Figures drawn from columns every log has (base pose, joint q and q_ref, applied torques).
 ALWAYS = ("base_position.png", "tracking_errors.png", "torques.png")
+# Figures of a trotting controller's columns (CoM and its reference, the schedule, footholds).
+TROT = ("com.png", "footholds.png")
 
 
 def check_png(test, path):
@@ -74,7 +76,7 @@ class PlotRunTest(unittest.TestCase):
         r = plot(self.log, out)
         self.assertEqual(r.returncode, 0, r.stderr)
         lines = r.stdout.splitlines()
-        for name in FIGURES:
+        for name in FIGURES + TROT:
             path = os.path.join(out, name)
             if f"wrote {path}" in lines:
                 check_png(self, path)
@@ -89,11 +91,23 @@ class PlotRunTest(unittest.TestCase):
         out = os.path.join(temp_dir(self), "plots")
         r = plot(self.full_log, out)
         self.assertEqual(r.returncode, 0, r.stderr)
-        self.assertNotIn("skipped", r.stdout)
         for name in FIGURES:
+            self.assertNotIn(f"skipped {name}", r.stdout)
             self.assertIn(f"wrote {os.path.join(out, name)}", r.stdout.splitlines())
             check_png(self, os.path.join(out, name))
-        self.assertEqual(sorted(os.listdir(out)), sorted(FIGURES))
+        self.assertEqual(sorted(os.listdir(out)), sorted(FIGURES))  # a stand has no trot figures
+
+    def test_trot_log_gives_the_gait_diagram_the_com_and_the_footholds(self):
+        d = temp_dir(self)
+        log = os.path.join(d, "trot.csv")
+        r = run([CLI, "run", TROT_FLAT, "--headless", "--duration", "3", "--log", log])
+        self.assertIn(r.returncode, (0, 1), r.stderr)  # cut short: its expectations may fail
+        out = os.path.join(d, "plots")
+        r = plot(log, out)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        for name in TROT + ("gait.png",):
+            self.assertIn(f"wrote {os.path.join(out, name)}", r.stdout.splitlines())
+            check_png(self, os.path.join(out, name))
 
     def test_limits_file_from_quadarm_info(self):
         d = temp_dir(self)

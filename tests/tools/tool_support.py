@@ -8,6 +8,7 @@ CLI = os.environ["QUADARM_CLI"]
 VIEWER = os.environ.get("QUADARM_VIEWER", "")
 SOURCE_DIR = os.environ["QUADARM_SOURCE_DIR"]
 STAND = os.path.join(SOURCE_DIR, "scenarios", "stand.yaml")
+TROT_FLAT = os.path.join(SOURCE_DIR, "scenarios", "trot_flat.yaml")
 PLOT_RUN = os.path.join(SOURCE_DIR, "tools", "plot_run")
 
 # A rendered frame of the robot on the checkered floor has a grey-level standard deviation of
