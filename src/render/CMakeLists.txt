@@ -27,6 +27,7 @@ add_executable(render_tests
   ${QUADARM_RENDER_TESTS}/follow_camera_test.cpp
   ${QUADARM_RENDER_TESTS}/png_writer_test.cpp
   ${QUADARM_RENDER_TESTS}/scene_renderer_test.cpp
+  ${QUADARM_RENDER_TESTS}/tracking_markers_test.cpp
   ${QUADARM_RENDER_TESTS}/video_recorder_test.cpp)
 target_link_libraries(render_tests PRIVATE quadarm_render ZLIB::ZLIB GTest::gtest_main)
 target_compile_definitions(render_tests PRIVATE QUADARM_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
