@@ -131,9 +131,12 @@ void TeleopInput::update() {
   command_.ee_twist.head<3>() = unit(linear) * speeds_.ee_linear_m_s * s;
   command_.ee_twist.tail<3>() = unit(angular) * speeds_.ee_angular_rad_s * s;
   const Eigen::Vector3d b = unit(base);
-  command_.base_velocity = Eigen::Vector3d(b.x() * speeds_.base_vx_m_s, b.y() * speeds_.base_vy_m_s,
-                                           b.z() * speeds_.base_yaw_rate_rad_s) *
-                           s;
+  command_.base_velocity = Eigen::Vector3d(
+      std::clamp(b.x() * speeds_.base_vx_m_s * s, speeds_.base_vx_min_m_s, speeds_.base_vx_max_m_s),
+      std::clamp(b.y() * speeds_.base_vy_m_s * s, -speeds_.base_vy_max_m_s,
+                 speeds_.base_vy_max_m_s),
+      std::clamp(b.z() * speeds_.base_yaw_rate_rad_s * s, -speeds_.base_yaw_rate_max_rad_s,
+                 speeds_.base_yaw_rate_max_rad_s));
 }
 
 JoystickDevice::JoystickDevice(std::string path) : path_(std::move(path)) {}

@@ -28,6 +28,11 @@ TeleopSpeeds testSpeeds() {
   s.base_vx_m_s = 0.3;
   s.base_vy_m_s = 0.4;
   s.base_yaw_rate_rad_s = 0.5;
+  // Caps out of the way (BaseCommandStaysWithinItsCaps tests them).
+  s.base_vx_max_m_s = 10.0;
+  s.base_vx_min_m_s = -10.0;
+  s.base_vy_max_m_s = 10.0;
+  s.base_yaw_rate_max_rad_s = 10.0;
   return s;
 }
 
@@ -145,6 +150,41 @@ TEST(TeleopInputTest, SpeedKeysScaleTheCommandWithinBounds) {
   for (int i = 0; i < 10; ++i) input.onKey(TeleopKey::Minus, true);
   EXPECT_DOUBLE_EQ(input.speedScale(), quadarm::app::kMinSpeedScale);
   EXPECT_DOUBLE_EQ(input.command().base_velocity.x(), 0.3 * quadarm::app::kMinSpeedScale);
+}
+
+// The base's caps hold at any speed scale and from keys and sticks alike; the end effector's
+// speeds scale on.
+TEST(TeleopInputTest, BaseCommandStaysWithinItsCaps) {
+  const TeleopSpeeds defaults;
+  TeleopInput input(Mode::LocoManipulation);  // the default speeds and caps
+  for (int i = 0; i < 10; ++i) input.onKey(TeleopKey::Equal, true);
+  ASSERT_DOUBLE_EQ(input.speedScale(), quadarm::app::kMaxSpeedScale);
+  input.onKey(TeleopKey::W, true);
+  input.onKey(TeleopKey::A, true);
+  input.onKey(TeleopKey::Q, true);
+  input.onKey(TeleopKey::I, true);
+  EXPECT_DOUBLE_EQ(input.command().base_velocity.x(), defaults.base_vx_max_m_s);
+  EXPECT_DOUBLE_EQ(input.command().base_velocity.y(), defaults.base_vy_max_m_s);
+  EXPECT_DOUBLE_EQ(input.command().base_velocity.z(), defaults.base_yaw_rate_max_rad_s);
+  EXPECT_DOUBLE_EQ(input.command().ee_twist[0],
+                   defaults.ee_linear_m_s * quadarm::app::kMaxSpeedScale);
+  input.releaseAll();
+  input.onJoystick(axisEvent(gp::kAxisLeftY, gp::kAxisFullScale));   // full down: back
+  input.onJoystick(axisEvent(gp::kAxisLeftX, gp::kAxisFullScale));   // full right
+  input.onJoystick(axisEvent(gp::kAxisRightX, gp::kAxisFullScale));  // turn right
+  EXPECT_DOUBLE_EQ(input.command().base_velocity.x(), defaults.base_vx_min_m_s);
+  EXPECT_DOUBLE_EQ(input.command().base_velocity.y(), -defaults.base_vy_max_m_s);
+  EXPECT_DOUBLE_EQ(input.command().base_velocity.z(), -defaults.base_yaw_rate_max_rad_s);
+  // At scale 1 the default speeds are inside the caps: the keys give them unchanged.
+  for (int i = 0; i < 2; ++i) input.onKey(TeleopKey::Minus, true);
+  ASSERT_DOUBLE_EQ(input.speedScale(), 1.0);
+  input.releaseAll();
+  input.onKey(TeleopKey::S, true);
+  input.onKey(TeleopKey::D, true);
+  input.onKey(TeleopKey::E, true);
+  EXPECT_DOUBLE_EQ(input.command().base_velocity.x(), -defaults.base_vx_m_s);
+  EXPECT_DOUBLE_EQ(input.command().base_velocity.y(), -defaults.base_vy_m_s);
+  EXPECT_DOUBLE_EQ(input.command().base_velocity.z(), -defaults.base_yaw_rate_rad_s);
 }
 
 TEST(TeleopInputTest, ReleaseAllStopsEverythingButKeepsTheMode) {

@@ -10,7 +10,7 @@
 //   Q / E      base turn left / right (+yaw rate)  U / O   end effector +z / -z
 //   Shift + I/K, J/L, U/O   rotate the end effector about world x, y, z instead (+ / -)
 //   1 / 2 / 3  mode stand / manipulation / loco-manipulation
-//   - / =      halve / double the speeds (x0.25 .. x4)
+//   - / =      halve / double the speeds (x0.25 .. x4); the base's stay within TeleopSpeeds' caps
 //
 // Gamepad (the Linux joystick API's layout for Xbox-style pads: axes 0/1 left stick x/y, 3/4
 // right stick x/y, y positive down; buttons 0 A, 1 B, 3 Y, 4 LB, 5 RB). Stick up and stick left
@@ -62,6 +62,13 @@ struct TeleopSpeeds {
   double base_vx_m_s = 0.3;
   double base_vy_m_s = 0.15;
   double base_yaw_rate_rad_s = 0.5;
+  // The base command stays within these at any speed scale: the speeds the trot is tested at
+  // (scenarios/trot_flat.yaml: 0.5 m/s forward, 0.3 back and sideways, 0.6 rad/s turning). Walking
+  // back at 0.5 m/s, it fell. The trotting controller has no base-velocity governor of its own.
+  double base_vx_max_m_s = 0.5;          // forward
+  double base_vx_min_m_s = -0.3;         // backward
+  double base_vy_max_m_s = 0.3;          // either way
+  double base_yaw_rate_max_rad_s = 0.6;  // either way
 };
 
 // Fraction of a stick's travel around the centre that counts as zero (worn sticks rest off zero).
