@@ -367,20 +367,30 @@ class Viewer {
     char speed[64];
     std::snprintf(speed, sizeof(speed), "x%.3g%s", speed_,
                   session_.fell() ? "  (fell: Backspace resets)" : (paused_ ? "  (paused)" : ""));
+    // A trotting controller's gait and the CoM's distance from the MPC's reference.
+    const quadarm::control::TrackingDiagnostics* tracking = session_.controller().tracking();
+    const bool loco = tracking != nullptr && tracking->loco;
+    char gait[128] = "";
+    if (loco) {
+      std::snprintf(gait, sizeof(gait), "\n%s\n%.1f mm", tracking->gait_mode,
+                    1e3 * (tracking->com_ref_pos_m - tracking->com_pos_m).head<2>().norm());
+    }
     char values[1024];
     std::snprintf(values, sizeof(values),
                   "%.3f s\n%s\n%s\n%s\n%+.3f %+.3f %+.3f\n%+.3f %+.3f %+.3f\n"
-                  "%+.3f %+.3f %+.3f\nx%.3g\n%s",
+                  "%+.3f %+.3f %+.3f\nx%.3g\n%s%s",
                   session_.sim().time_s(), speed,
                   teleop_.engaged() ? "operator (keyboard / gamepad)" : "scenario timeline",
                   quadarm::control::toString(c.mode), c.ee_twist[0], c.ee_twist[1], c.ee_twist[2],
                   c.ee_twist[3], c.ee_twist[4], c.ee_twist[5], c.base_velocity[0],
                   c.base_velocity[1], c.base_velocity[2], teleop_.speedScale(),
-                  gamepad_.connected() ? gamepad_.name().c_str() : "none");
-    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport,
-                "time\nspeed\ncommands from\nmode\nEE v (m/s)\nEE w (rad/s)\n"
-                "base vx vy (m/s) yaw (rad/s)\nteleop speed\ngamepad",
-                values, &renderer_->context());
+                  gamepad_.connected() ? gamepad_.name().c_str() : "none", gait);
+    const std::string labels = std::string(
+                                   "time\nspeed\ncommands from\nmode\nEE v (m/s)\nEE w (rad/s)\n"
+                                   "base vx vy (m/s) yaw (rad/s)\nteleop speed\ngamepad") +
+                               (loco ? "\ngait\nCoM to its reference (xy)" : "");
+    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, labels.c_str(), values,
+                &renderer_->context());
     if (help_) {
       mjr_overlay(mjFONT_NORMAL, mjGRID_TOPRIGHT, viewport, kHelpKeys, kHelpActions,
                   &renderer_->context());

@@ -4,21 +4,29 @@ it fails with a message that says how to run it."""
 import os
 import unittest
 
-from tool_support import MIN_FRAME_STD, STAND, VIEWER, read_png, run, temp_dir
+from tool_support import MIN_FRAME_STD, SOURCE_DIR, STAND, VIEWER, read_png, run, temp_dir
 
 FRAMES = 30
 XVFB = ["xvfb-run", "--auto-servernum", "--server-args=-screen 0 1280x720x24"]
+TROT = os.path.join(SOURCE_DIR, "scenarios", "trot_flat.yaml")
 
 
 class ViewerTest(unittest.TestCase):
-    def test_renders_frames_under_xvfb(self):
+    def check_renders(self, scenario):
         shot = os.path.join(temp_dir(self), "viewer.png")
-        r = run(XVFB + [VIEWER, STAND, "--frames", str(FRAMES), "--screenshot", shot])
+        r = run(XVFB + [VIEWER, scenario, "--frames", str(FRAMES), "--screenshot", shot])
         self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
         self.assertIn(f"quadarm-viewer: {FRAMES} frames", r.stdout)
         image = read_png(shot)
         self.assertEqual(image.shape[:2], (720, 1280))
         self.assertGreater((image[..., :3].mean(axis=2) * 255.0).std(), MIN_FRAME_STD)
+
+    def test_renders_frames_under_xvfb(self):
+        self.check_renders(STAND)
+
+    def test_renders_a_trot_with_its_markers_under_xvfb(self):
+        # The trotting controller's diagnostics through the viewer's markers and status panel.
+        self.check_renders(TROT)
 
     def test_without_a_display_says_how_to_run_it(self):
         env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
