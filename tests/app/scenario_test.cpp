@@ -11,7 +11,10 @@ namespace quadarm::app {
 namespace {
 
 std::string writeScenario(const std::string& name, const std::string& text) {
-  const std::string path = testing::TempDir() + "/" + name;
+  // Named after the running test: CTest runs the tests of this file as parallel processes, and
+  // a shared name let one test read another's half-written file.
+  const std::string test = testing::UnitTest::GetInstance()->current_test_info()->name();
+  const std::string path = testing::TempDir() + "/" + test + "_" + name;
   std::ofstream(path) << text;
   return path;
 }
