@@ -63,8 +63,9 @@ struct TeleopSpeeds {
   double base_vy_m_s = 0.15;
   double base_yaw_rate_rad_s = 0.5;
   // The base command stays within these at any speed scale: the speeds the trot is tested at
-  // (scenarios/trot_flat.yaml: 0.5 m/s forward, 0.3 back and sideways, 0.6 rad/s turning). Walking
-  // back at 0.5 m/s, it fell. The trotting controller has no base-velocity governor of its own.
+  // (scenarios/trot_flat.yaml: 0.5 m/s forward, 0.3 back and sideways, 0.6 rad/s turning). The
+  // trotting controller limits the command's acceleration, not its speed: at x4 the keys asked
+  // for 1.2 m/s forward or 0.6 m/s sideways, and it fell at both.
   double base_vx_max_m_s = 0.5;          // forward
   double base_vx_min_m_s = -0.3;         // backward
   double base_vy_max_m_s = 0.3;          // either way
