@@ -127,8 +127,9 @@ std::vector<Recorded> recordTrot() {
 }
 
 // Every tick of the recording, and separately the ticks where the MPC replans (a scheduled
-// touchdown, or the gait leaving its stand): replan_median_us, replan_p99_us, replan_max_us;
-// replans_per_pass counts them in one pass of the recording.
+// touchdown, the gait leaving its stand, or a CoM velocity off its plan):
+// replan_median_us, replan_p99_us, replan_max_us; replans_per_pass counts them in one pass of
+// the recording.
 void BM_Wbc_TrotTick(benchmark::State& bench) {
   static const std::vector<Recorded> states = recordTrot();
   const double recorded_s = states.empty() ? 0.0 : states.back().state.t_s;
@@ -141,7 +142,7 @@ void BM_Wbc_TrotTick(benchmark::State& bench) {
   control::JointCommand command;
   TickSamples samples, replan_samples;
   std::size_t i = 0;
-  long replans = 0;
+  long replans = 0, mid_step_replans = controller.stack().midStepReplans();
   bool was_standing = true;
   for (auto _ : bench) {
     const double us = timedCompute(controller, states[i], command);
@@ -150,8 +151,10 @@ void BM_Wbc_TrotTick(benchmark::State& bench) {
     const auto& touchdown = controller.tracking()->scheduled_touchdown;
     const bool replanned =
         (was_standing && !standing) ||
-        std::any_of(touchdown.begin(), touchdown.end(), [](bool b) { return b; });
+        std::any_of(touchdown.begin(), touchdown.end(), [](bool b) { return b; }) ||
+        controller.stack().midStepReplans() != mid_step_replans;
     was_standing = standing;
+    mid_step_replans = controller.stack().midStepReplans();
     if (replanned) {
       replan_samples.add(us);
       ++replans;
@@ -160,6 +163,7 @@ void BM_Wbc_TrotTick(benchmark::State& bench) {
       i = 0;
       was_standing = true;
       controller.reset(states.front().state);  // replay from the start: the same gait events
+      mid_step_replans = controller.stack().midStepReplans();
     }
   }
   samples.report(bench, "");
