@@ -49,7 +49,10 @@ void readPoseGains(const YamlReader& in, const YAML::Node& node, const std::stri
   gain("kd_ang", out.kd_ang);
 }
 
-void readWbc(const YamlReader& in, const YAML::Node& node, wbc::ManipulationConfig& out) {
+// controller.wbc: the manipulation stack's keys into `out`; the core's keys (friction, force
+// bounds, look-ahead, iterations), which hold for every mode, into `out` and `trot` alike.
+void readWbc(const YamlReader& in, const YAML::Node& node, wbc::ManipulationConfig& out,
+             wbc::TrotConfig& trot) {
   const std::string f = "controller.wbc";
   in.requireMap(
       node, f,
@@ -57,15 +60,22 @@ void readWbc(const YamlReader& in, const YAML::Node& node, wbc::ManipulationConf
        "ee_bound_half_extent_m", "ee_min_height_m", "qp_max_iterations"});
   if (node["ee_gains"]) readPoseGains(in, node["ee_gains"], f + ".ee_gains", out.ee_gains);
   if (node["base_gains"]) readPoseGains(in, node["base_gains"], f + ".base_gains", out.base_gains);
-  if (node["friction_mu"])
-    out.friction.mu = in.number(node["friction_mu"], f + ".friction_mu", 0.05, 2.0);
-  if (node["f_min_N"])
-    out.friction.f_min_N = in.number(node["f_min_N"], f + ".f_min_N", 0.0, 200.0);
-  if (node["f_max_N"])
-    out.friction.f_max_N = in.number(node["f_max_N"], f + ".f_max_N", 10.0, 5000.0);
-  if (node["joint_limit_lookahead_k"]) {
-    out.joint_limits.lookahead_k =
-        in.number(node["joint_limit_lookahead_k"], f + ".joint_limit_lookahead_k", 1.0, 100.0);
+  for (wbc::CoreConfig* core :
+       {static_cast<wbc::CoreConfig*>(&out), static_cast<wbc::CoreConfig*>(&trot)}) {
+    if (node["friction_mu"])
+      core->friction.mu = in.number(node["friction_mu"], f + ".friction_mu", 0.05, 2.0);
+    if (node["f_min_N"])
+      core->friction.f_min_N = in.number(node["f_min_N"], f + ".f_min_N", 0.0, 200.0);
+    if (node["f_max_N"])
+      core->friction.f_max_N = in.number(node["f_max_N"], f + ".f_max_N", 10.0, 5000.0);
+    if (node["joint_limit_lookahead_k"]) {
+      core->joint_limits.lookahead_k =
+          in.number(node["joint_limit_lookahead_k"], f + ".joint_limit_lookahead_k", 1.0, 100.0);
+    }
+    if (node["qp_max_iterations"]) {
+      core->qp_max_iterations = static_cast<int>(
+          in.integer(node["qp_max_iterations"], f + ".qp_max_iterations", 0, 100000));
+    }
   }
   if (node["ee_bound_half_extent_m"]) {
     out.ee_limits.box_half_extent_m =
@@ -74,10 +84,6 @@ void readWbc(const YamlReader& in, const YAML::Node& node, wbc::ManipulationConf
   if (node["ee_min_height_m"]) {
     out.ee_limits.min_height_m =
         in.number(node["ee_min_height_m"], f + ".ee_min_height_m", 0.0, 2.0);
-  }
-  if (node["qp_max_iterations"]) {
-    out.qp_max_iterations = static_cast<int>(
-        in.integer(node["qp_max_iterations"], f + ".qp_max_iterations", 0, 100000));
   }
 }
 
@@ -127,7 +133,7 @@ void readController(const YamlReader& in, const YAML::Node& node, ControllerConf
     const int type = in.choice(node["type"], "controller.type", {"stand_pd", "wbc"});
     out.type = type == 0 ? "stand_pd" : "wbc";
   }
-  if (node["wbc"]) readWbc(in, node["wbc"], out.wbc);
+  if (node["wbc"]) readWbc(in, node["wbc"], out.wbc, out.trot);
   if (node["trot"]) readTrot(in, node["trot"], out.trot);
   if (const YAML::Node g = node["stand_pd"]) {
     in.requireMap(g, "controller.stand_pd",
@@ -382,12 +388,7 @@ Scenario loadScenario(const std::string& path) {
   }
   if (root["controller"]) readController(in, root["controller"], s.controller);
   s.controller.wbc.control_dt_s = 1.0 / s.sim.control_rate_hz;
-  // The core's settings read from controller.wbc (friction, limits, solver) hold for both modes;
-  // the trot keeps its own choice of force continuity (TrotConfig).
-  const double trot_force_continuity = s.controller.trot.force_continuity;
-  static_cast<wbc::CoreConfig&>(s.controller.trot) =
-      static_cast<const wbc::CoreConfig&>(s.controller.wbc);
-  s.controller.trot.force_continuity = trot_force_continuity;
+  s.controller.trot.control_dt_s = s.controller.wbc.control_dt_s;
   s.controller.trot.gait.control_period_s = s.controller.wbc.control_dt_s;
   s.controller.mode = s.initial_mode;
   if (s.controller.type == "wbc" && s.initial_mode == control::Mode::Stand) {

@@ -35,7 +35,6 @@ double baseYawRate_rad_s(const model::RobotDynamics& dyn) {
 plan::LipMpcParams mpcParamsFor(const TrotConfig& config) {
   plan::LipMpcParams p = config.mpc;
   p.step_duration_s = 0.5 * config.gait.period_s;  // a trot steps twice per period
-  p.gravity_m_s2 = std::abs(p.gravity_m_s2);
   return p;
 }
 
@@ -45,9 +44,9 @@ TrotConfig::TrotConfig() {
   force_continuity = 0.98;
 }
 
-TrotStack::TrotStack(const model::RobotModel& model, const TrotConfig& config)
-    : model_(model),
-      config_(config),
+// The model is the core's; the trot needs nothing of it beyond what each tick's dynamics carry.
+TrotStack::TrotStack(const model::RobotModel&, const TrotConfig& config)
+    : config_(config),
       gait_(config_.gait),
       mpc_(mpcParamsFor(config_)),
       swing_{plan::SwingTrajectory(config_.swing), plan::SwingTrajectory(config_.swing),
@@ -287,8 +286,7 @@ void TrotStack::updateLevels(const TickContext& tick, std::span<qp::Task> levels
     foot_ref_[f] = swingReference(f);
   }
 
-  SafeSetParams safe = config_.safe_set;
-  updateBaseSafeSetTask(dyn, tick.v, tick.contacts, safe, levels[kLevelSafeSet]);
+  updateBaseSafeSetTask(dyn, tick.v, tick.contacts, config_.safe_set, levels[kLevelSafeSet]);
   updateSwingFootTask(dyn, tick.v, tick.contacts, foot_ref_, config_.swing_gains, swing_task_);
   updateJointPdTask(tick.q, tick.v, kFirstArmJoint, kNumArmJoints, arm_q_ref_, arm_qd_ref_,
                     config_.arm_gains, arm_task_);

@@ -63,8 +63,8 @@ struct ControllerConfig {
   std::string type = "stand_pd";  // stand_pd | wbc
   wbc::StandGains stand;
   wbc::ManipulationConfig wbc;  // the whole-body controller (manipulation mode)
-  // The whole-body controller trotting (loco-manipulation mode). Its core part (friction, limits,
-  // solver) is the one read into `wbc`; its gait from controller.trot.
+  // The whole-body controller trotting (loco-manipulation mode). Its core keys (friction, limits,
+  // solver) come from controller.wbc, like the manipulation mode's; its gait from controller.trot.
   wbc::TrotConfig trot;
   // The mode the run starts in: picks the whole-body controller's stack.
   control::Mode mode = control::Mode::Manipulation;

@@ -114,7 +114,6 @@ class TrotStack final : public TaskStack {
   void updateComReference(const model::RobotDynamics& dyn);
   double forceBoundScale(double ramp) const;
 
-  const model::RobotModel& model_;
   TrotConfig config_;
   plan::Gait gait_;
   plan::LipMpc mpc_;
