@@ -18,6 +18,25 @@ Eigen::Vector3d randomDirection(std::mt19937& rng) {
   return d.norm() > 1e-9 ? Eigen::Vector3d(d.normalized()) : Eigen::Vector3d::UnitX();
 }
 
+// Commands of one kind over [at_s, at_s + for_s), back to back, each held for a time drawn from
+// rng within hold_s; `fill` sets each command's value (left at zero: a stop or a let-go).
+template <class Fill>
+void appendHeldCommands(const TimelineEvent& event, TimelineEvent::Kind kind, std::mt19937& rng,
+                        std::vector<TimelineEvent>& out, Fill fill) {
+  const RandomTeleop& r = event.random;
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double end_s = event.at_s + event.for_s;
+  for (double t = event.at_s; t < end_s;) {
+    TimelineEvent command;
+    command.kind = kind;
+    command.at_s = t;
+    command.for_s = std::min(r.hold_min_s + (r.hold_max_s - r.hold_min_s) * unit(rng), end_s - t);
+    fill(command);
+    out.push_back(command);
+    t += command.for_s;
+  }
+}
+
 }  // namespace
 
 std::vector<TimelineEvent> expandRandomTeleop(const TimelineEvent& event, unsigned run_seed) {
@@ -28,22 +47,15 @@ std::vector<TimelineEvent> expandRandomTeleop(const TimelineEvent& event, unsign
   const double end_s = event.at_s + event.for_s;
   std::vector<TimelineEvent> out;
 
-  for (double t = event.at_s; t < end_s;) {
-    TimelineEvent twist;
-    twist.kind = TimelineEvent::Kind::EeTwist;
-    twist.at_s = t;
-    twist.for_s = std::min(between(r.hold_min_s, r.hold_max_s), end_s - t);
-    if (unit(rng) >= kLetGoProbability) {
-      // Linear only, angular only, or both, each of random size up to its maximum.
-      const double kind = unit(rng);
-      if (kind < 0.75)
-        twist.ee_twist.head<3>() = r.max_linear_m_s * unit(rng) * randomDirection(rng);
-      if (kind >= 0.5)
-        twist.ee_twist.tail<3>() = r.max_angular_rad_s * unit(rng) * randomDirection(rng);
-    }
-    out.push_back(twist);
-    t += twist.for_s;
-  }
+  // The twists, held for random intervals; a fifth of them zero (the operator lets go).
+  appendHeldCommands(event, TimelineEvent::Kind::EeTwist, rng, out, [&](TimelineEvent& twist) {
+    if (unit(rng) < kLetGoProbability) return;
+    // Linear only, angular only, or both, each of random size up to its maximum.
+    const double kind = unit(rng);
+    if (kind < 0.75) twist.ee_twist.head<3>() = r.max_linear_m_s * unit(rng) * randomDirection(rng);
+    if (kind >= 0.5)
+      twist.ee_twist.tail<3>() = r.max_angular_rad_s * unit(rng) * randomDirection(rng);
+  });
 
   // Base velocities: a sequence of its own, so that adding it leaves the twists and pushes of a
   // seed unchanged. A quarter of the commands are stops; the others move along one, two or
@@ -52,24 +64,18 @@ std::vector<TimelineEvent> expandRandomTeleop(const TimelineEvent& event, unsign
                     r.base_vy_max_m_s > 0.0 || r.base_yaw_rate_max_rad_s > 0.0;
   if (base) {
     std::mt19937 base_rng(r.seed + kSeedMix * run_seed + kBaseSeedOffset);
-    std::uniform_real_distribution<double> u(0.0, 1.0);
-    const auto in = [&](double lo, double hi) { return lo + (hi - lo) * u(base_rng); };
-    for (double t = event.at_s; t < end_s;) {
-      TimelineEvent velocity;
-      velocity.kind = TimelineEvent::Kind::BaseVelocity;
-      velocity.at_s = t;
-      velocity.for_s = std::min(in(r.hold_min_s, r.hold_max_s), end_s - t);
-      if (u(base_rng) >= kStopProbability) {
-        if (u(base_rng) < 0.7)
-          velocity.base_velocity.x() = in(r.base_vx_min_m_s, r.base_vx_max_m_s);
-        if (u(base_rng) < 0.5) velocity.base_velocity.y() = in(-1.0, 1.0) * r.base_vy_max_m_s;
-        if (u(base_rng) < 0.5) {
-          velocity.base_velocity.z() = in(-1.0, 1.0) * r.base_yaw_rate_max_rad_s;
-        }
-      }
-      out.push_back(velocity);
-      t += velocity.for_s;
-    }
+    const auto in = [&](double lo, double hi) { return lo + (hi - lo) * unit(base_rng); };
+    appendHeldCommands(event, TimelineEvent::Kind::BaseVelocity, base_rng, out,
+                       [&](TimelineEvent& velocity) {
+                         if (unit(base_rng) < kStopProbability) return;
+                         if (unit(base_rng) < 0.7)
+                           velocity.base_velocity.x() = in(r.base_vx_min_m_s, r.base_vx_max_m_s);
+                         if (unit(base_rng) < 0.5)
+                           velocity.base_velocity.y() = in(-1.0, 1.0) * r.base_vy_max_m_s;
+                         if (unit(base_rng) < 0.5) {
+                           velocity.base_velocity.z() = in(-1.0, 1.0) * r.base_yaw_rate_max_rad_s;
+                         }
+                       });
   }
 
   const bool hand = r.push_force_N > 0.0, trunk = r.push_trunk_force_N > 0.0;
