@@ -21,10 +21,12 @@ void updateSwingFootTask(const model::RobotDynamics& dyn, const model::VectorV& 
 
 void updateBaseOrientationTask(const model::RobotDynamics& dyn, const model::VectorV& v,
                                const PoseReference& ref, const PoseGains& gains, qp::Task& task) {
-  const Eigen::Vector3d omega_world = dyn.base_R * v.segment<3>(3);
-  const Eigen::Vector3d alpha_world = ref.alpha_rad_s2 +
-                                      gains.kd_ang * (ref.omega_rad_s - omega_world) +
-                                      gains.kp_ang * orientationError(ref.R, dyn.base_R);
+  // Eq. (23) is the angular half of the base pose (21): the same commanded acceleration.
+  Eigen::Matrix<double, 6, 1> twist;  // world frame
+  twist.head<3>() = v.head<3>();
+  twist.tail<3>() = dyn.base_R * v.segment<3>(3);
+  const Eigen::Vector3d alpha_world =
+      poseAcceleration(ref, gains, dyn.base_pos_m, dyn.base_R, twist).tail<3>();
   task.A.setZero();
   task.A.block<3, 3>(0, 3).setIdentity();
   // d/dt (R^T w_world) = R^T wdot_world: the command in v's base-frame coordinates.

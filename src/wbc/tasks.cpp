@@ -323,11 +323,14 @@ void updateBasePoseTask(const model::RobotDynamics& dyn, const model::VectorV& v
 
 void updateRegularisationTask(const RegularisationWeights& weights, const model::VectorQ& q,
                               const model::VectorV& v, const model::VectorQ& posture,
-                              qp::Task& task) {
+                              const VectorY* last, qp::Task& task) {
   task.A.setZero();
   task.A.diagonal().head<L::kNumVdot>().setConstant(weights.vdot);
   task.A.diagonal().tail<L::kNumForces>().setConstant(weights.force);
   task.b.setZero();
+  if (weights.force_continuity > 0.0 && last != nullptr) {
+    L::forces(task.b) = weights.force * weights.force_continuity * L::forces(*last);
+  }
   for (int j = 0; j < kNumJoints; ++j) {
     const double qdd =
         weights.posture_kp * (posture[7 + j] - q[7 + j]) - weights.posture_kd * v[L::kBaseDofs + j];

@@ -41,7 +41,7 @@ plan::LipMpcParams mpcParamsFor(const TrotConfig& config) {
 }  // namespace
 
 TrotConfig::TrotConfig() {
-  force_continuity = 0.98;
+  regularisation.force_continuity = 0.98;
 }
 
 // The model is the core's; the trot needs nothing of it beyond what each tick's dynamics carry.

@@ -133,13 +133,8 @@ void WholeBodyCore::compute(const control::RobotState& state, const control::Ope
   const TickContext tick{
       dyn_, q, state.v, op, contacts_, config_.control_dt_s, failures_in_a_row_ > 0};
   stack_.updateLevels(tick, std::span<qp::Task>(levels_).subspan(kFirstModeLevel, mode_levels_));
-  updateRegularisationTask(config_.regularisation, q, state.v, posture_, levels_.back());
-  if (config_.force_continuity > 0.0 && have_solution_) {
-    for (int f = 0; f < kNumFeet; ++f) {
-      levels_.back().b.segment<3>(L::forceStart(f)) =
-          config_.regularisation.force * config_.force_continuity * L::force(y_, f);
-    }
-  }
+  updateRegularisationTask(config_.regularisation, q, state.v, posture_,
+                           have_solution_ ? &y_ : nullptr, levels_.back());
 
   const qp::HqpStatus status = solver_.solve(levels_);
   // A solution is used only if it is finite and keeps the friction model: the physics level is

@@ -195,10 +195,20 @@ struct RegularisationWeights {
   double force = 1e-2;       // per N
   double posture_kp = 25.0;  // 1/s^2
   double posture_kd = 10.0;  // 1/s
+  // Force continuity: the forces are pulled toward the last tick's instead of toward zero:
+  // where the tasks leave the distribution of the forces free (more feet than a task needs, as
+  // around a trot's touchdowns), it then changes smoothly rather than jumping with the contact
+  // set (measured on a trot: torque steps above 10 % of a limit from 26 a run to 0).
+  // The pull is toward this fraction of the last forces (0: off, the plain "small forces"), so
+  // that the distribution still relaxes toward the even one, with a time constant of
+  // control_dt / (1 - fraction) (0.1 s at 0.98): kept exactly at 1, a trot's diagonal loading
+  // outlived the trot, the robot standing on one diagonal pair with 16 N on the others.
+  double force_continuity = 0.0;
 };
+// last: the last tick's solution, whose forces force_continuity pulls toward (nullptr: none yet).
 void updateRegularisationTask(const RegularisationWeights& weights, const model::VectorQ& q,
                               const model::VectorV& v, const model::VectorQ& posture,
-                              qp::Task& task);
+                              const VectorY* last, qp::Task& task);
 
 // Copies the rows of `parts` into `level`, whose shape must be the sum of theirs (make it once
 // with qp::stackTasks). No allocation, unlike qp::stackTasks.

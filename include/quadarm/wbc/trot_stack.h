@@ -26,7 +26,7 @@
 namespace quadarm::wbc {
 
 struct TrotConfig : CoreConfig {
-  TrotConfig();  // the core's force_continuity at 0.98 (see CoreConfig)
+  TrotConfig();  // the regularisation's force_continuity at 0.98 (RegularisationWeights)
   // Period 0.6 s; duty 0.6 so that the two pairs overlap by 30 ticks, longer than the 20-tick
   // contact ramps (at duty 0.5 one pair would ramp down while the other is still in the air).
   // 20 ticks: the force bound rises by 15 N a tick; with 10 ticks a landing foot's force, which

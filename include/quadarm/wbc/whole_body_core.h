@@ -39,15 +39,6 @@ struct CoreConfig {
   // Active-set iterations of a whole solve (HqpSettings::iteration_budget): the deterministic
   // bound on the worst tick; past it the fallback holds the last solution (docs/hqp.md).
   int qp_iteration_budget = 400;
-  // The regularisation pulls the contact forces toward the last tick's instead of toward zero:
-  // where the tasks leave the distribution of the forces free (more feet than a task needs, as
-  // around a trot's touchdowns), it then changes smoothly rather than jumping with the contact
-  // set (measured on a trot: torque steps above 10 % of a limit from 26 a run to 0).
-  // The pull is toward this fraction of the last forces (0: off, the plain "small forces"), so
-  // that the distribution still relaxes toward the even one, with a time constant of
-  // control_dt / (1 - fraction) (0.1 s at 0.98): kept exactly at 1, a trot's diagonal loading
-  // outlived the trot, the robot standing on one diagonal pair with 16 N on the others.
-  double force_continuity = 0.0;
   // Joints kept on their side of a kinematic singularity, inside the joint-limit level.
   std::vector<SingularBand> singular_bands = armSingularBands();
 };
