@@ -215,8 +215,7 @@ void updateSelfCollisionTask(const model::RobotDynamics& dyn, const model::Vecto
 }
 
 std::vector<SingularBand> armSingularBands() {
-  constexpr int kJ3 = control::kFirstArmJoint + 2, kJ5 = control::kFirstArmJoint + 4;
-  return {SingularBand{kJ3, M_PI, 0.0, 0.25}, SingularBand{kJ5, 0.0, 2.0 * M_PI, 0.25}};
+  return {model::kArmSingularBands.begin(), model::kArmSingularBands.end()};
 }
 
 void singularBandBounds(const std::vector<SingularBand>& bands, const model::VectorQ& q,
@@ -224,18 +223,9 @@ void singularBandBounds(const std::vector<SingularBand>& bands, const model::Vec
   params.band_min_rad = JointLimitParams::unboundedJoints(-1.0);
   params.band_max_rad = JointLimitParams::unboundedJoints(1.0);
   for (const SingularBand& b : bands) {
-    const double qj = q[7 + b.joint];
-    if (b.period_rad > 0.0) {
-      // Between two singular values center + k period and center + (k + 1) period.
-      const double k = std::floor((qj - b.center_rad) / b.period_rad);
-      const double below = b.center_rad + k * b.period_rad;
-      params.band_min_rad[b.joint] = below + b.half_width_rad;
-      params.band_max_rad[b.joint] = below + b.period_rad - b.half_width_rad;
-    } else if (qj < b.center_rad) {
-      params.band_max_rad[b.joint] = b.center_rad - b.half_width_rad;
-    } else {
-      params.band_min_rad[b.joint] = b.center_rad + b.half_width_rad;
-    }
+    const model::JointInterval side = model::bandSide(b, q[7 + b.joint]);
+    params.band_min_rad[b.joint] = side.min_rad;
+    params.band_max_rad[b.joint] = side.max_rad;
   }
 }
 

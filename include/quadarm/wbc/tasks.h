@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "quadarm/model/robot_dynamics.h"
+#include "quadarm/model/singular_band.h"
 #include "quadarm/qp/task.h"
 #include "quadarm/wbc/contacts.h"
 #include "quadarm/wbc/var_layout.h"
@@ -93,16 +94,8 @@ SelfCollisionParams armSelfCollisionParams(const model::RobotModel& model);
 void updateSelfCollisionTask(const model::RobotDynamics& dyn, const model::VectorV& v,
                              const SelfCollisionParams& params, qp::Task& task);
 
-// A kinematic singularity of one joint: the arm is singular where the joint is at center (mod
-// period, 0 for a single one). Near it the EE task asks for unbounded joint rates, and crossing
-// it flips the inverse-kinematics branch (the elbow or wrist flips). The joint is kept on the
-// side it is on at reset, half_width away.
-struct SingularBand {
-  int joint = 0;  // 0..17
-  double center_rad = 0.0;
-  double period_rad = 0.0;  // 0: a single singular value; 2 pi for a continuous joint
-  double half_width_rad = 0.25;
-};
+// The arm's kinematic singularities: one definition, in model/singular_band.h.
+using model::SingularBand;
 // The Jaco-2 arm's: elbow stretched (j3 = pi) and wrist axes j4, j6 aligned (j5 = 0 mod 2 pi).
 std::vector<SingularBand> armSingularBands();
 // Writes into params the bounds that keep each band's joint on its current side.
