@@ -2,8 +2,9 @@
 // Inverse kinematics of the arm alone: the six arm joint angles that put the end effector at a
 // world pose for a given base pose (legs at any fixed angles; they do not move the arm).
 // Damped least squares on the arm's 6x6 Jacobian, warm-started from a seed, joint limits
-// respected by clamping each step. Used by the loco-manipulation mode (eq. 27) and to tell
-// whether a target is inside the arm's fixed-base reach.
+// respected by clamping each step, iterated to convergence. Used to tell whether a target is
+// inside the arm's fixed-base reach (app/tracking_metrics); the per-tick, rate-limited tracker of
+// the loco-manipulation mode (eq. 27) is ArmTrackingIk (plan/arm_tracking_ik.h).
 #include <Eigen/Core>
 
 #include "quadarm/model/robot_model.h"
