@@ -53,9 +53,10 @@ target_link_libraries(wbc_bench PRIVATE quadarm_wbc quadarm_sim benchmark::bench
 target_compile_definitions(wbc_bench PRIVATE QUADARM_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 set_target_properties(wbc_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 
-# plan/: the trot's gait, LIP MPC and swing trajectories (pure maths: no model, no MuJoCo).
+# plan/: the trot's gait, LIP MPC and swing trajectories (pure maths: no model, no MuJoCo), the EE
+# governor and the arm IKs (on the robot model).
 quadarm_test(plan_tests SOURCES plan/gait_test.cpp plan/lip_mpc_test.cpp plan/swing_trajectory_test.cpp
-                         plan/ee_governor_test.cpp
+                         plan/ee_governor_test.cpp plan/arm_tracking_ik_test.cpp
                          LIBS quadarm_plan)
 # The controller fuzz in short (issue 8 item 9): 1e4 random ticks, every count 0.
 add_test(NAME controller_fuzz_1e4 COMMAND controller_fuzz --ticks 10000 --seed 1)

@@ -7,6 +7,6 @@ target_link_libraries(quadarm_plan_loco PUBLIC quadarm_qp Eigen3::Eigen)
 
 # quadarm_plan: the EE reference governor and the arm IKs (one-shot and per-tick tracking, which
 # need the robot model), plus the above.
-add_library(quadarm_plan ee_governor.cpp arm_kinematics.cpp arm_ik.cpp)
+add_library(quadarm_plan ee_governor.cpp arm_kinematics.cpp arm_ik.cpp arm_tracking_ik.cpp)
 target_include_directories(quadarm_plan PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(quadarm_plan PUBLIC quadarm_model quadarm_plan_loco)
