@@ -52,6 +52,10 @@ add_executable(wbc_bench ${PROJECT_SOURCE_DIR}/bench/wbc_bench.cpp)
 target_link_libraries(wbc_bench PRIVATE quadarm_wbc quadarm_sim benchmark::benchmark)
 target_compile_definitions(wbc_bench PRIVATE QUADARM_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 set_target_properties(wbc_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+add_executable(arm_ik_bench ${PROJECT_SOURCE_DIR}/bench/arm_ik_bench.cpp)
+target_link_libraries(arm_ik_bench PRIVATE quadarm_plan benchmark::benchmark)
+target_compile_definitions(arm_ik_bench PRIVATE QUADARM_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+set_target_properties(arm_ik_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 
 # plan/: the trot's gait, LIP MPC and swing trajectories (pure maths: no model, no MuJoCo), the EE
 # governor and the arm IKs (on the robot model).
