@@ -95,7 +95,7 @@ void TrotStack::reset(const model::RobotDynamics& dyn, const model::VectorQ& q) 
     swing_[f].start(dyn.foot_pos_m[f], dyn.foot_pos_m[f], gait_.schedule().swingDuration_s());
   }
   scheduled_touchdown_.fill(false);
-  correction_.fill(SwingCorrection{});
+  correction_.fill(SwingCorrections{});
   ticks_since_plan_ = 0;
   mid_step_replans_ = 0;
   for (int i = 0; i < kNumArmJoints; ++i) arm_q_ref_[i] = q[7 + kFirstArmJoint + i];
@@ -164,10 +164,13 @@ void TrotStack::replanAfterDisturbance(const model::RobotDynamics& dyn) {
   ++mid_step_replans_;
   for (int f = 0; f < kNumFeet; ++f) {
     const plan::FootGait& g = gait_.foot(f);
-    if (g.stance || correction_[f].active || g.swing_phase > config_.retarget_max_phase) continue;
-    Eigen::Vector3d delta = mpc_.foothold_m(f) - swing_[f].foothold_m();
+    SwingCorrections& c = correction_[f];
+    if (g.stance || c.count == kMaxSwingCorrections || g.swing_phase > config_.retarget_max_phase) {
+      continue;
+    }
+    Eigen::Vector3d delta = mpc_.foothold_m(f) - swing_[f].foothold_m() - c.total_m();
     delta.z() = 0.0;
-    correction_[f] = SwingCorrection{true, delta, g.swing_phase};
+    c.items[c.count++] = SwingCorrection{delta, g.swing_phase};
   }
 }
 
@@ -175,8 +178,9 @@ PointReference TrotStack::swingReference(int foot) const {
   const double phase = gait_.foot(foot).swing_phase;
   const plan::SwingSample s = swing_[foot].sample(phase);
   PointReference r{s.pos_m, s.vel_m_s, s.acc_m_s2};
-  const SwingCorrection& c = correction_[foot];
-  if (c.active) {
+  const SwingCorrections& cs = correction_[foot];
+  for (int i = 0; i < cs.count; ++i) {
+    const SwingCorrection& c = cs.items[i];
     // delta * blend(u), u = (phase - phase0) / (1 - phase0), with d phase / dt = 1 / T_swing.
     const double span = 1.0 - c.phase0;
     const plan::Blend b = plan::quinticBlend((phase - c.phase0) / span);
@@ -186,6 +190,12 @@ PointReference TrotStack::swingReference(int foot) const {
     r.acc_m_s2 += c.delta_m * (b.dds * rate * rate);
   }
   return r;
+}
+
+Eigen::Vector3d TrotStack::SwingCorrections::total_m() const {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (int i = 0; i < count; ++i) sum += items[i].delta_m;
+  return sum;
 }
 
 void TrotStack::updateContacts(const model::RobotDynamics& dyn, const control::OperatorCommand& op,
@@ -233,7 +243,7 @@ void TrotStack::updateContacts(const model::RobotDynamics& dyn, const control::O
     const plan::FootGait& g = gait_.foot(f);
     if (g.liftoff) {
       swing_[f].start(dyn.foot_pos_m[f], mpc_.foothold_m(f), gait_.schedule().swingDuration_s());
-      correction_[f] = SwingCorrection{};
+      correction_[f] = SwingCorrections{};
     }
     contacts.stance[f] = g.stance;
     contacts.normal[f] = Eigen::Vector3d::UnitZ();
@@ -320,7 +330,7 @@ void TrotStack::writeTracking(control::TrackingDiagnostics& t) const {
   for (int f = 0; f < kNumFeet; ++f) {
     t.foothold_m[f] = gait_.foot(f).stance
                           ? foot_ref_[f].pos_m
-                          : Eigen::Vector3d(swing_[f].foothold_m() + correction_[f].delta_m);
+                          : Eigen::Vector3d(swing_[f].foothold_m() + correction_[f].total_m());
     t.foot_ref_pos_m[f] = foot_ref_[f].pos_m;
     t.scheduled_touchdown[f] = scheduled_touchdown_[f];
   }

@@ -38,9 +38,14 @@ struct TrotConfig : CoreConfig {
   // diverged and fell), and too little for a 100 N x 0.1 s side push (0.33 m/s; it fell with
   // 0.15 m, recovers in two steps with 0.2 m); 0.25 along x lets the MPC brake from the
   // overshoot of a fast start while turning (0.2: the speed ran away to 1 m/s in trot_soak seed 1).
+  // The ZMP's step bound is wider, 0.4 and 0.35 m: the reach disks, which move with the CoM
+  // predicted at mid-stance, are the legs' real limit. With 0.25 / 0.2 a 100 N push along the
+  // direction of travel needed a ZMP step of 0.22 m, above 0.2, while each foothold was still
+  // inside its disk, and the trot ran away (trot_soak seeds 2, 3, 5 fell at 245, 194 and 88 s;
+  // with the wider bound they stand the 600 s, and trot_flat's figures are unchanged).
   plan::LipMpcParams mpc = [] {
     plan::LipMpcParams p;
-    p.max_step_m = {0.25, 0.2};
+    p.max_step_m = {0.4, 0.35};
     p.foot_reach_radius_m = 0.2;
     return p;
   }();
@@ -76,7 +81,11 @@ struct TrotConfig : CoreConfig {
   // the MPC replans at once from the measured state instead of waiting for the next touchdown,
   // and each swing foot early enough in its swing (phase below retarget_max_phase) is steered to
   // its new foothold: a quintic correction from the current phase to touchdown, so the foot's
-  // reference stays continuous in position, velocity and acceleration. Once per swing.
+  // reference stays continuous in position, velocity and acceleration. A push that lasts longer
+  // than the detection (a 100 N push is seen after about 45 ms of its 100) leaves the plan again:
+  // each further replan adds a correction on top (up to kMaxSwingCorrections per swing), from the
+  // landing the earlier ones aimed at to the new foothold; with one correction a swing landed
+  // where the push's first half sent it.
   double replan_velocity_error_m_s = 0.15;
   double retarget_max_phase = 0.7;
   double velocity_feedback_gain = 0.3;
@@ -122,11 +131,16 @@ class TrotStack final : public TaskStack {
   std::array<PointReference, control::kNumFeet> foot_ref_{};
   // A swing foot's steering toward a foothold replanned in flight: added to its trajectory.
   struct SwingCorrection {
-    bool active = false;
     Eigen::Vector3d delta_m = Eigen::Vector3d::Zero();  // horizontal, at touchdown
     double phase0 = 0.0;                                // the swing phase it started at
   };
-  std::array<SwingCorrection, control::kNumFeet> correction_{};
+  static constexpr int kMaxSwingCorrections = 3;
+  struct SwingCorrections {
+    std::array<SwingCorrection, kMaxSwingCorrections> items{};
+    int count = 0;
+    Eigen::Vector3d total_m() const;  // the sum of the deltas: where the landing moved to
+  };
+  std::array<SwingCorrections, control::kNumFeet> correction_{};
   int ticks_since_plan_ = 0;
   long mid_step_replans_ = 0;
   std::array<bool, control::kNumFeet> scheduled_touchdown_{};
