@@ -151,7 +151,8 @@ void readController(const YamlReader& in, const YAML::Node& node, ControllerConf
 TimelineEvent readEvent(const YamlReader& in, const YAML::Node& node, const std::string& field,
                         double duration_s) {
   in.requireMap(node, field,
-                {"at_s", "for_s", "ee_twist", "base_velocity", "mode", "push", "random_teleop"});
+                {"at_s", "for_s", "ee_twist", "base_velocity", "mode", "arm_target", "push",
+                 "random_teleop"});
   TimelineEvent e;
   if (!node["at_s"]) in.fail(node, field + ".at_s", "a start time in s", "nothing");
   e.at_s = in.number(node["at_s"], field + ".at_s", 0.0, duration_s);
@@ -188,6 +189,12 @@ TimelineEvent readEvent(const YamlReader& in, const YAML::Node& node, const std:
     ++kinds;
     e.kind = TimelineEvent::Kind::Mode;
     e.mode = readMode(in, m, field + ".mode");
+  }
+  if (const YAML::Node a = node["arm_target"]) {
+    ++kinds;
+    e.kind = TimelineEvent::Kind::ArmTarget;
+    e.arm_target = static_cast<control::ArmTarget>(
+        in.choice(a, field + ".arm_target", {"joints", "world", "heading"}));
   }
   if (const YAML::Node p = node["push"]) {
     ++kinds;
@@ -263,7 +270,8 @@ TimelineEvent readEvent(const YamlReader& in, const YAML::Node& node, const std:
     range("push_every_s", 0.05, out.push_every_min_s, out.push_every_max_s);
   }
   if (kinds != 1) {
-    in.fail(node, field, "exactly one of ee_twist, base_velocity, mode, push, random_teleop",
+    in.fail(node, field,
+            "exactly one of ee_twist, base_velocity, mode, arm_target, push, random_teleop",
             std::to_string(kinds) + " of them");
   }
   return e;

@@ -24,6 +24,9 @@ const control::OperatorCommand& TimelinePlayer::at(double t_s) {
       case TimelineEvent::Kind::Mode:
         command_.mode = e.mode;
         break;
+      case TimelineEvent::Kind::ArmTarget:
+        command_.arm_target = e.arm_target;
+        break;
       case TimelineEvent::Kind::Push:
       case TimelineEvent::Kind::RandomTeleop:  // expanded into twists and pushes before a run
         break;

@@ -14,4 +14,16 @@ const char* toString(Mode mode) {
   return "?";
 }
 
+const char* toString(ArmTarget target) {
+  switch (target) {
+    case ArmTarget::Joints:
+      return "joints";
+    case ArmTarget::World:
+      return "world";
+    case ArmTarget::Heading:
+      return "heading";
+  }
+  return "?";
+}
+
 }  // namespace quadarm::control

@@ -118,7 +118,7 @@ TEST(ScenarioTest, EventNeedsExactlyOneKind) {
       "format_version: 1\nscene: flat\nduration_s: 1\ntimeline:\n  - {at_s: 0.5, mode: stand, "
       "base_velocity: {vx_m_s: 0.1}}\n");
   EXPECT_NE(
-      msg.find("expected exactly one of ee_twist, base_velocity, mode, push, random_teleop, found 2 of them"),
+      msg.find("expected exactly one of ee_twist, base_velocity, mode, arm_target, push, random_teleop, found 2 of them"),
       std::string::npos)
       << msg;
 }

@@ -39,13 +39,14 @@ struct RandomTeleop {
 };
 
 struct TimelineEvent {
-  enum class Kind { EeTwist, BaseVelocity, Mode, Push, RandomTeleop };
+  enum class Kind { EeTwist, BaseVelocity, Mode, ArmTarget, Push, RandomTeleop };
   Kind kind = Kind::EeTwist;
   double at_s = 0.0;
   double for_s = kHoldForever_s;  // how long a twist or velocity lasts; then it returns to zero
   Eigen::Matrix<double, 6, 1> ee_twist = Eigen::Matrix<double, 6, 1>::Zero();  // m/s, rad/s
   Eigen::Vector3d base_velocity = Eigen::Vector3d::Zero();                     // m/s, m/s, rad/s
   control::Mode mode = control::Mode::Stand;
+  control::ArmTarget arm_target = control::ArmTarget::Joints;
   sim::Push push;
   RandomTeleop random;
 };
