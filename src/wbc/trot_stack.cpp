@@ -44,13 +44,13 @@ TrotConfig::TrotConfig() {
   regularisation.force_continuity = 0.98;
 }
 
-// The model is the core's; the trot needs nothing of it beyond what each tick's dynamics carry.
-TrotStack::TrotStack(const model::RobotModel&, const TrotConfig& config)
+TrotStack::TrotStack(const model::RobotModel& model, const TrotConfig& config)
     : config_(config),
       gait_(config_.gait),
       mpc_(mpcParamsFor(config_)),
       swing_{plan::SwingTrajectory(config_.swing), plan::SwingTrajectory(config_.swing),
-             plan::SwingTrajectory(config_.swing), plan::SwingTrajectory(config_.swing)} {
+             plan::SwingTrajectory(config_.swing), plan::SwingTrajectory(config_.swing)},
+      arm_(model, config_.arm) {
   arm_q_ref_ = Eigen::VectorXd::Zero(kNumArmJoints);
   arm_qd_ref_ = Eigen::VectorXd::Zero(kNumArmJoints);
   swing_task_ = makeTask("swing_feet", kSwingFootRows, 0);
@@ -98,8 +98,13 @@ void TrotStack::reset(const model::RobotDynamics& dyn, const model::VectorQ& q) 
   correction_.fill(SwingCorrections{});
   ticks_since_plan_ = 0;
   mid_step_replans_ = 0;
-  for (int i = 0; i < kNumArmJoints; ++i) arm_q_ref_[i] = q[7 + kFirstArmJoint + i];
+  arm_.reset(dyn, q);
+  arm_q_ref_ = arm_.qRef_rad();
   arm_qd_ref_.setZero();
+  heading_ =
+      HeadingFrame{Eigen::Vector3d(dyn.base_pos_m.x(), dyn.base_pos_m.y(), ground_z_m_), yaw};
+  ee_pos_m_ = dyn.ee_pos_m;
+  ee_R_ = dyn.ee_R;
   com_pos_m_ = dyn.com_pos_m;
   com_vel_m_s_ = dyn.com_vel_m_s;
   base_pos_m_ = dyn.base_pos_m;
@@ -202,8 +207,11 @@ void TrotStack::updateContacts(const model::RobotDynamics& dyn, const control::O
                                Contacts& contacts) {
   // The command the gait and the MPC follow: the operator's, with its acceleration limited, so
   // that a joystick step becomes a ramp the LIP plan can follow without overshooting.
-  const Eigen::Vector3d& raw = op.base_velocity;
-  const Eigen::Vector3d target = raw.allFinite() ? raw : Eigen::Vector3d::Zero();
+  // With a world-fixed hand target, only as fast as the arm can follow (ArmTarget).
+  const Eigen::Vector3d raw = op.base_velocity.allFinite()
+                                  ? arm_.governBaseVelocity(dyn, yaw_ref_rad_, op.base_velocity)
+                                  : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d& target = raw;
   const double dt = config_.control_dt_s;
   for (int i = 0; i < 3; ++i) {
     const double step =
@@ -296,6 +304,11 @@ void TrotStack::updateLevels(const TickContext& tick, std::span<qp::Task> levels
     foot_ref_[f] = swingReference(f);
   }
 
+  updateHeadingFrame(dyn);
+  arm_.update(dyn, tick.q, tick.v, tick.op, heading_, tick.in_fallback, dt);
+  arm_q_ref_ = arm_.qRef_rad();
+  arm_qd_ref_ = arm_.qdRef_rad_s();
+
   updateBaseSafeSetTask(dyn, tick.v, tick.contacts, config_.safe_set, levels[kLevelSafeSet]);
   updateSwingFootTask(dyn, tick.v, tick.contacts, foot_ref_, config_.swing_gains, swing_task_);
   updateJointPdTask(tick.q, tick.v, kFirstArmJoint, kNumArmJoints, arm_q_ref_, arm_qd_ref_,
@@ -309,6 +322,23 @@ void TrotStack::updateLevels(const TickContext& tick, std::span<qp::Task> levels
   com_vel_m_s_ = dyn.com_vel_m_s;
   base_pos_m_ = dyn.base_pos_m;
   base_R_ = dyn.base_R;
+  ee_pos_m_ = dyn.ee_pos_m;
+  ee_R_ = dyn.ee_R;
+}
+
+void TrotStack::updateHeadingFrame(const model::RobotDynamics& dyn) {
+  const double dt = config_.control_dt_s;
+  const double walking = gait_.mode() == plan::GaitMode::Standing ? 0.0 : 1.0;
+  const Eigen::Vector2d v_cmd =
+      walking * (Eigen::Rotation2Dd(yaw_ref_rad_).toRotationMatrix() * command_.head<2>());
+  const Eigen::Vector2d pull =
+      config_.heading_frame_pull_1_s * (dyn.base_pos_m.head<2>() - heading_.origin_m.head<2>());
+  heading_.vel_m_s.head<2>() = v_cmd + pull;
+  heading_.vel_m_s.z() = 0.0;
+  heading_.origin_m.head<2>() += heading_.vel_m_s.head<2>() * dt;
+  heading_.origin_m.z() = ground_z_m_;
+  heading_.yaw_rad = yaw_ref_rad_;
+  heading_.yaw_rate_rad_s = yaw_rate_ref_rad_s_;
 }
 
 void TrotStack::writeTracking(control::TrackingDiagnostics& t) const {
@@ -327,6 +357,11 @@ void TrotStack::writeTracking(control::TrackingDiagnostics& t) const {
   t.base_ref_R = orientation_ref_.R;
   t.base_pos_m = base_pos_m_;
   t.base_R = base_R_;
+  t.arm_target = control::toString(arm_.source());
+  t.ee_ref_pos_m = arm_.targetPos_m();
+  t.ee_ref_R = arm_.targetR();
+  t.ee_pos_m = ee_pos_m_;
+  t.ee_R = ee_R_;
   for (int f = 0; f < kNumFeet; ++f) {
     t.foothold_m[f] = gait_.foot(f).stance
                           ? foot_ref_[f].pos_m

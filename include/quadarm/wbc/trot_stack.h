@@ -3,8 +3,9 @@
 //   safe_set:        the trunk in a height band and within a tilt limit (on two feet the CoM
 //                    cannot stay over a support polygon; standing on four it must, as in
 //                    manipulation mode);
-//   swing_feet_arm:  swing feet on their trajectories (22), and the arm held at its joint angles
-//                    by joint PD as accelerations (the next issue replaces the hold by PD over IK);
+//   swing_feet_arm:  swing feet on their trajectories (22), and the arm's joints on their
+//                    reference by joint PD as accelerations: held at their angles, or the IK of
+//                    a world-fixed or heading-frame hand target (eq. 27, wbc/arm_target.h);
 //   base_orientation (23): roll and pitch level, yaw integrated from the command;
 //   momentum (24-26): the CoM follows the LIP MPC's reference, angular momentum damped.
 // The gait (plan/gait.h) gives the contact schedule; its ramps scale each foot's normal-force
@@ -20,6 +21,7 @@
 #include "quadarm/plan/gait.h"
 #include "quadarm/plan/lip_mpc.h"
 #include "quadarm/plan/swing_trajectory.h"
+#include "quadarm/wbc/arm_target.h"
 #include "quadarm/wbc/loco_tasks.h"
 #include "quadarm/wbc/whole_body_core.h"
 
@@ -58,6 +60,11 @@ struct TrotConfig : CoreConfig {
   PoseGains orientation_gains{0.0, 0.0, 400.0, 40.0};
   MomentumGains momentum_gains;
   PointGains arm_gains{400.0, 40.0};
+  ArmTargetParams arm;  // the arm's reference: hold, chicken head, heading frame
+  // The heading frame's origin follows the shaped command and is pulled toward the measured base
+  // at this rate (1/s), so that a heading-frame hand target moves smoothly with the walk, not
+  // with the trunk's sway, and does not drift away from the robot.
+  double heading_frame_pull_1_s = 2.0;
   SafeSetParams safe_set{0.30, 0.47, 0.35, 0.05, 0.10};
   // A base velocity command below these norms counts as zero (m/s, rad/s).
   double walk_threshold_m_s = 1e-3;
@@ -111,6 +118,7 @@ class TrotStack final : public TaskStack {
   const plan::Gait& gait() const { return gait_; }
   const plan::LipMpc& mpc() const { return mpc_; }
   const PointReference& comReference() const { return com_ref_; }
+  const ArmTarget& arm() const { return arm_; }
   // Replans between touchdowns, triggered by a CoM velocity off its plan (a push).
   long midStepReplans() const { return mid_step_replans_; }
 
@@ -121,6 +129,7 @@ class TrotStack final : public TaskStack {
   PointReference swingReference(int foot) const;
   void updateVelocityBias(const model::RobotDynamics& dyn);
   void updateComReference(const model::RobotDynamics& dyn);
+  void updateHeadingFrame(const model::RobotDynamics& dyn);
   double forceBoundScale(double ramp) const;
 
   TrotConfig config_;
@@ -158,7 +167,11 @@ class TrotStack final : public TaskStack {
   PoseReference orientation_ref_;
   double com_height_m_ = 0.45;  // above the mean stance-foot height
   double ground_z_m_ = 0.0;
-  Eigen::VectorXd arm_q_ref_, arm_qd_ref_;
+  ArmTarget arm_;
+  HeadingFrame heading_;
+  Eigen::VectorXd arm_q_ref_, arm_qd_ref_;  // arm_'s, sized for updateJointPdTask
+  Eigen::Vector3d ee_pos_m_ = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d ee_R_ = Eigen::Matrix3d::Identity();
   qp::Task swing_task_, arm_task_;  // the parts of swing_feet_arm
   Eigen::Vector3d com_pos_m_ = Eigen::Vector3d::Zero(), com_vel_m_s_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d base_pos_m_ = Eigen::Vector3d::Zero();
