@@ -62,19 +62,24 @@ struct TrackingDiagnostics {
   bool ee_at_boundary = false;  // the reachable set stopped the reference this tick
 
   // Trotting (a loco stack); left at these defaults by the other modes.
-  bool loco = false;                // the fields below are a trotting stack's
-  const char* gait_mode = "";       // "Standing", "Trotting", "Stopping" (static storage)
-  Eigen::Vector3d base_vel_cmd = Eigen::Vector3d::Zero();  // [vx, vy (m/s) heading, yaw rate]
-  Eigen::Vector3d com_ref_pos_m = Eigen::Vector3d::Zero();   // the MPC's CoM reference, world
+  bool loco = false;           // the fields below are a trotting stack's
+  const char* gait_mode = "";  // "Standing", "Trotting", "Stopping" (static storage)
+  Eigen::Vector3d base_vel_cmd = Eigen::Vector3d::Zero();   // [vx, vy (m/s) heading, yaw rate]
+  Eigen::Vector3d com_ref_pos_m = Eigen::Vector3d::Zero();  // the MPC's CoM reference, world
   Eigen::Vector3d com_ref_vel_m_s = Eigen::Vector3d::Zero();
   Eigen::Vector3d com_pos_m = Eigen::Vector3d::Zero();  // measured (the controller's model)
   Eigen::Vector3d com_vel_m_s = Eigen::Vector3d::Zero();
-  double yaw_ref_rad = 0.0;                              // the base's reference yaw
-  Eigen::Vector2d zmp_m = Eigen::Vector2d::Zero();       // the current step's ZMP, world x, y
-  std::array<Eigen::Vector3d, kNumFeet> foothold_m{};    // a swing foot's target; else its position
+  double yaw_ref_rad = 0.0;                            // the base's reference yaw
+  Eigen::Vector2d zmp_m = Eigen::Vector2d::Zero();     // the current step's ZMP, world x, y
+  std::array<Eigen::Vector3d, kNumFeet> foothold_m{};  // a swing foot's target; else its position
   std::array<Eigen::Vector3d, kNumFeet> foot_ref_pos_m{};  // the swing reference (stance: position)
   // The schedule put this foot down at this tick (a scheduled touchdown), for timing metrics.
   std::array<bool, kNumFeet> scheduled_touchdown{};
+  // What the arm follows while in this mode (static storage): "joints" (held at its angles;
+  // ee_ref_* is then the hand's measured pose), "world" (a world-fixed hand target, the chicken
+  // head) or "heading" (a target carried in the base's heading frame). ee_ref_* holds the
+  // target, world frame, and ee_pos_m / ee_R the hand as the controller's model measures it.
+  const char* arm_target = "";
 };
 
 class Controller {
