@@ -11,6 +11,7 @@ add_library(quadarm_app
   run.cpp
   scenario.cpp
   scenario_setup.cpp
+  sim_hand.cpp
   timeline.cpp
   tracking_metrics.cpp
   yaml_reader.cpp)

@@ -98,6 +98,9 @@ void CsvLog::writeHeader() {
           out << ',' << quantity << '_' << model::kFootNames[f] << '_' << axis << "_m";
       }
     }
+    // The arm's target is in ee_ref_*_m above (world frame); here what it is and the simulated
+    // hand against it.
+    out << ",arm_target,ee_sim_x_m,ee_sim_y_m,ee_sim_z_m,ee_dev_m";
   }
   out << '\n';
 }
@@ -161,6 +164,9 @@ void CsvLog::write(const control::RobotState& state, const control::JointCommand
       out << ',' << tracking->zmp_m.x() << ',' << tracking->zmp_m.y();
       for (const Eigen::Vector3d& p : tracking->foothold_m) position(p);
       for (const Eigen::Vector3d& p : tracking->foot_ref_pos_m) position(p);
+      out << ',' << armTargetCode(tracking->arm_target);
+      position(loco.ee_sim_m);
+      out << ',' << loco.ee_dev_m;
     }
   }
   out << '\n';

@@ -41,6 +41,20 @@ void consider(Pending& p, double error_s) {
 
 }  // namespace
 
+int armTargetCode(const char* arm_target) {
+  if (arm_target == nullptr) return -1;
+  const char* const targets[] = {"joints", "world", "heading"};
+  for (int i = 0; i < 3; ++i) {
+    if (std::strcmp(arm_target, targets[i]) == 0) return i;
+  }
+  return -1;
+}
+
+bool followsHandTarget(const char* arm_target) {
+  const int code = armTargetCode(arm_target);
+  return code == 1 || code == 2;
+}
+
 LocoMetricsSettings locoMetricsSettings(const plan::GaitParams& gait) {
   LocoMetricsSettings s;
   s.gait_period_s = gait.period_s;
@@ -51,7 +65,7 @@ LocoMetricsSettings locoMetricsSettings(const plan::GaitParams& gait) {
 
 LocoTickInput locoTickInput(const sim::Simulation& sim, const control::RobotState& state,
                             const control::OperatorCommand& op,
-                            const control::TrackingDiagnostics* tracking) {
+                            const control::TrackingDiagnostics* tracking, SimHand& hand) {
   LocoTickInput in;
   in.t_s = state.t_s;
   in.base_xy_m = state.q.head<2>();
@@ -68,6 +82,11 @@ LocoTickInput locoTickInput(const sim::Simulation& sim, const control::RobotStat
                   std::strcmp(tracking->gait_mode, plan::toString(plan::GaitMode::Trotting)) == 0;
     in.stance = tracking->stance;
     in.scheduled_touchdown = tracking->scheduled_touchdown;
+    in.standing = tracking->gait_mode != nullptr &&
+                  std::strcmp(tracking->gait_mode, plan::toString(plan::GaitMode::Standing)) == 0;
+    in.hand_target = followsHandTarget(tracking->arm_target);
+    in.ee_target_m = tracking->ee_ref_pos_m;
+    in.ee_sim_m = hand.position();
   }
   for (int f = 0; f < kNumFeet; ++f) {
     in.foot_contact[f] = sim.footInContact(f);
@@ -147,6 +166,21 @@ const LocoTick& LocoMetrics::update(const LocoTickInput& in) {
   }
   loco_prev_ = in.loco;
 
+  // The chicken head: the simulated hand against the arm's world target. Walking is any gait but
+  // "Standing" (stopping included); a stand with the arm out counts in the _all_ maximum only.
+  if (in.loco) {
+    tick_.ee_sim_m = in.ee_sim_m;
+    tick_.ee_dev_m = (in.ee_sim_m - in.ee_target_m).norm();
+    if (in.hand_target) {
+      ee_dev_all_max_m_ = std::max(ee_dev_all_max_m_, tick_.ee_dev_m);
+      if (!in.standing) {
+        ++ee_dev_ticks_;
+        ee_dev_max_m_ = std::max(ee_dev_max_m_, tick_.ee_dev_m);
+        ee_dev_sq_sum_ += tick_.ee_dev_m * tick_.ee_dev_m;
+      }
+    }
+  }
+
   updateTouchdowns(in);
   contact_prev_ = in.foot_contact;
   first_ = false;
@@ -214,6 +248,11 @@ void LocoMetrics::write(Metrics& m) const {
   m["early_touchdown_count"] = stats.early;
   m["late_touchdown_count"] = stats.late;
   m["missed_touchdown_count"] = stats.missed;
+  // 0 when no tick had a hand target: ee_pos_dev_ticks says whether there was anything to judge.
+  m["ee_pos_dev_max_m"] = ee_dev_max_m_;
+  m["ee_pos_dev_rms_m"] = ee_dev_ticks_ > 0 ? std::sqrt(ee_dev_sq_sum_ / ee_dev_ticks_) : 0.0;
+  m["ee_pos_dev_ticks"] = ee_dev_ticks_;
+  m["ee_pos_dev_all_max_m"] = ee_dev_all_max_m_;
 }
 
 }  // namespace quadarm::app

@@ -117,6 +117,14 @@ const std::vector<MetricInfo>& metricCatalogue() {
        "scheduled touchdowns the foot reached late by more than the contact ramp"},
       {"missed_touchdown_count", MetricType::Number,
        "scheduled touchdowns with no physical touchdown within half a swing"},
+      {"ee_pos_dev_max_m", MetricType::Number,
+       "largest distance of the simulated hand from its world target while walking (m)"},
+      {"ee_pos_dev_rms_m", MetricType::Number,
+       "RMS distance of the simulated hand from its world target while walking (m)"},
+      {"ee_pos_dev_ticks", MetricType::Number,
+       "ticks those are over: a world/heading arm target, gait not Standing"},
+      {"ee_pos_dev_all_max_m", MetricType::Number,
+       "largest distance of the simulated hand from its world target, standing included (m)"},
   };
   return catalogue;
 }

@@ -161,6 +161,7 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
   LimitMetrics limit_metrics(robot, push_starts_s);
   LocoMetrics loco_metrics(sim.controlPeriod_s(),
                            locoMetricsSettings(scenario.controller.trot.gait));
+  SimHand hand(sim);  // the chicken-head metrics' hand: the simulation's, not the controller's
   std::unique_ptr<TrackingMetrics> tracking_metrics;
   const Clock::time_point start = Clock::now();
   Clock::time_point last_progress = start;
@@ -174,8 +175,11 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
     tick_cpu_us.push_back(threadCpuTime_us() - cpu0_us);
     const LimitTick& limit_tick = limit_metrics.update(sim, state, command, controller->tracking());
     const LocoTick& loco_tick =
-        loco_metrics.update(locoTickInput(sim, state, op, controller->tracking()));
-    if (const control::TrackingDiagnostics* tracking = controller->tracking()) {
+        loco_metrics.update(locoTickInput(sim, state, op, controller->tracking(), hand));
+    // The manipulation metrics are over manipulation ticks only: a trotting stack's ee_ref_* is
+    // the arm's world target (or its measured hand), judged by the loco metrics' ee_pos_dev_*.
+    const control::TrackingDiagnostics* tracking = controller->tracking();
+    if (tracking != nullptr && !tracking->loco) {
       if (!tracking_metrics) {
         tracking_metrics = std::make_unique<TrackingMetrics>(robot);
         tracking_metrics->start(sim, *tracking);

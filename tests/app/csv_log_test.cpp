@@ -82,7 +82,11 @@ TEST(CsvLogTest, ATrottingStackGetsItsColumnsWithTheirValues) {
   tracking.zmp_m = {0.9, 2.1};
   tracking.foothold_m[2] = {0.7, 0.2, 0.01};
   tracking.foot_ref_pos_m[1] = {0.3, -0.2, 0.08};
+  tracking.arm_target = "heading";
+  tracking.ee_ref_pos_m = {1.5, -0.25, 0.6};
   LocoTick loco;
+  loco.ee_sim_m = {1.51, -0.24, 0.62};
+  loco.ee_dev_m = 0.0245;
   loco.vel_avg = {0.45, 0.02, 0.25};
   loco.steady = true;
   loco.foot_contact = {true, false, true, true};
@@ -104,6 +108,13 @@ TEST(CsvLogTest, ATrottingStackGetsItsColumnsWithTheirValues) {
   EXPECT_EQ(t.at("zmp_y_m"), 2.1);
   EXPECT_EQ(t.at("foothold_HL_x_m"), 0.7);
   EXPECT_EQ(t.at("foot_ref_FR_z_m"), 0.08);
+  // The arm's target is the tracking block's ee_ref_*, not repeated.
+  EXPECT_EQ(t.at("arm_target"), 2.0);
+  EXPECT_EQ(t.at("ee_ref_y_m"), -0.25);
+  EXPECT_FALSE(t.has("ee_target_x_m"));
+  EXPECT_EQ(t.at("ee_sim_x_m"), 1.51);
+  EXPECT_EQ(t.at("ee_sim_z_m"), 0.62);
+  EXPECT_EQ(t.at("ee_dev_m"), 0.0245);
 }
 
 TEST(CsvLogTest, TheHeaderFollowsWhatTheFirstTickReported) {
@@ -114,6 +125,7 @@ TEST(CsvLogTest, TheHeaderFollowsWhatTheFirstTickReported) {
   const Table t = writeOneRow(control::TrackingDiagnostics{}, first_tick, LocoTick{});
   EXPECT_EQ(t.row.size(), t.header.size());
   EXPECT_EQ(t.at("gait_mode"), 2.0);
+  EXPECT_EQ(t.at("arm_target"), -1.0);  // a stack that says nothing of its arm
 }
 
 TEST(CsvLogTest, OtherControllersHaveNoTrottingColumns) {
@@ -123,6 +135,8 @@ TEST(CsvLogTest, OtherControllersHaveNoTrottingColumns) {
   EXPECT_TRUE(t.has("ee_at_boundary"));
   EXPECT_FALSE(t.has("gait_mode"));
   EXPECT_FALSE(t.has("com_x_m"));
+  EXPECT_FALSE(t.has("arm_target"));
+  EXPECT_FALSE(t.has("ee_dev_m"));
 }
 
 }  // namespace

@@ -7,11 +7,13 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include <mujoco/mujoco.h>
 #include <Eigen/Geometry>
 
 #include "quadarm/app/loco_metrics.h"
+#include "quadarm/app/run.h"
 #include "quadarm/model/robot_model.h"
 
 namespace quadarm::app {
@@ -295,7 +297,7 @@ TEST(LocoMetricsTest, EveryKeyWrittenIsInTheCatalogue) {
   }
   Metrics m;
   metrics.write(m);
-  EXPECT_EQ(m.size(), 12u);
+  EXPECT_EQ(m.size(), 16u);
   for (const auto& [key, value] : m.items()) {
     const MetricInfo* info = findMetric(key);
     ASSERT_NE(info, nullptr) << key;
@@ -322,9 +324,12 @@ TEST(LocoMetricsTest, ReadsTheBaseInTheWorldFrameAsMujocoDoes) {
   tracking.loco = true;
   tracking.gait_mode = "Trotting";
   tracking.scheduled_touchdown[2] = true;
+  tracking.arm_target = "world";
+  tracking.ee_ref_pos_m = {0.4, -0.3, 0.6};
   control::OperatorCommand op;
   op.base_velocity = {0.3, 0.1, -0.2};
-  const LocoTickInput in = locoTickInput(sim, sim.state(), op, &tracking);
+  SimHand hand(sim);
+  const LocoTickInput in = locoTickInput(sim, sim.state(), op, &tracking, hand);
 
   // MuJoCo's own velocity of the trunk's frame (XBODY: at its origin, not its CoM):
   // [angular; linear], world frame.
@@ -340,10 +345,149 @@ TEST(LocoMetricsTest, ReadsTheBaseInTheWorldFrameAsMujocoDoes) {
   EXPECT_TRUE(in.loco);
   EXPECT_TRUE(in.trotting);
   EXPECT_TRUE(in.scheduled_touchdown[2]);
+  EXPECT_FALSE(in.standing);
+  EXPECT_TRUE(in.hand_target);
+  EXPECT_EQ(in.ee_target_m, tracking.ee_ref_pos_m);
+  // reset() ran mj_forward at q: the simulation's own site is at this state.
+  const int ee = mj_name2id(&sim.mjmodel(), mjOBJ_SITE, "ee");
+  EXPECT_EQ(in.ee_sim_m, Eigen::Vector3d(sim.mjdata().site_xpos + 3 * ee));
 
-  const LocoTickInput without = locoTickInput(sim, sim.state(), op, nullptr);
+  tracking.gait_mode = "Standing";
+  tracking.arm_target = "joints";
+  const LocoTickInput standing = locoTickInput(sim, sim.state(), op, &tracking, hand);
+  EXPECT_TRUE(standing.standing);
+  EXPECT_FALSE(standing.hand_target);
+
+  const LocoTickInput without = locoTickInput(sim, sim.state(), op, nullptr, hand);
   EXPECT_FALSE(without.loco);
   EXPECT_FALSE(without.trotting);
+  EXPECT_FALSE(without.hand_target);
+}
+
+// After physics steps the simulation's mjData holds the kinematics of the last step's start;
+// SimHand's site is that of the state now: the same as a fresh mj_forward at the simulation's qpos.
+TEST(LocoMetricsTest, TheSimulatedHandIsAtTheSimulationsStateNow) {
+  const std::string models = QUADARM_MODELS_DIR;
+  const model::RobotModel robot(models + "/quadarm.xml");
+  sim::Simulation sim(models + "/scenes/flat.xml", sim::SimConfig{});
+  Eigen::Matrix<double, control::kNv, 1> v = Eigen::Matrix<double, control::kNv, 1>::Zero();
+  v.segment<control::kNumArmJoints>(6 + control::kFirstArmJoint).setConstant(1.0);  // arm moving
+  sim.reset(robot.standPose(), v);
+  control::JointCommand command;
+  for (int k = 0; k < 5; ++k) sim.stepControlPeriod(command);
+
+  const model::MjDataPtr fresh = model::makeData(&sim.mjmodel());
+  mju_copy(fresh->qpos, sim.mjdata().qpos, sim.mjmodel().nq);
+  mj_forward(&sim.mjmodel(), fresh.get());
+  const int ee = mj_name2id(&sim.mjmodel(), mjOBJ_SITE, "ee");
+  const Eigen::Vector3d expected(fresh->site_xpos + 3 * ee);
+  SimHand hand(sim);
+  EXPECT_LT((hand.position() - expected).norm(), 1e-12);
+  // The one-step-old site of the simulation's own data is measurably elsewhere (the arm moves).
+  EXPECT_GT((Eigen::Vector3d(sim.mjdata().site_xpos + 3 * ee) - expected).norm(), 1e-5);
+}
+
+TEST(LocoMetricsTest, ArmTargetCodes) {
+  EXPECT_EQ(armTargetCode("joints"), 0);
+  EXPECT_EQ(armTargetCode("world"), 1);
+  EXPECT_EQ(armTargetCode("heading"), 2);
+  EXPECT_EQ(armTargetCode(""), -1);
+  EXPECT_EQ(armTargetCode(nullptr), -1);
+  EXPECT_EQ(armTargetCode("World"), -1);
+  EXPECT_TRUE(followsHandTarget("world"));
+  EXPECT_TRUE(followsHandTarget("heading"));
+  EXPECT_FALSE(followsHandTarget("joints"));
+  EXPECT_FALSE(followsHandTarget(""));
+}
+
+// A tick whose simulated hand is `offset` from its target (at a point away from the origin).
+LocoTickInput handTick(long k, bool hand_target, bool standing, const Eigen::Vector3d& offset) {
+  LocoTickInput in = trottingTick(k);
+  in.trotting = !standing;
+  in.standing = standing;
+  in.hand_target = hand_target;
+  in.ee_target_m = {1.2, -0.4, 0.55};
+  in.ee_sim_m = in.ee_target_m + offset;
+  return in;
+}
+
+TEST(LocoMetricsTest, HandDeviationIsOverWalkingTicksWithAHandTarget) {
+  LocoMetrics metrics(kDt_s, settings());
+  long k = 0;
+  // Walking with a world target 5 mm off (a 3-4-5 triangle), then with a heading target 12 mm off.
+  for (int i = 0; i < 300; ++i, ++k) {
+    EXPECT_NEAR(metrics.update(handTick(k, true, false, {0.003, -0.004, 0.0})).ee_dev_m, 0.005,
+                1e-15);
+  }
+  for (int i = 0; i < 100; ++i, ++k) metrics.update(handTick(k, true, false, {0.0, 0.0, 0.012}));
+  // Standing with the arm out 50 mm off: only in the _all_ maximum.
+  for (int i = 0; i < 200; ++i, ++k) metrics.update(handTick(k, true, true, {0.05, 0.0, 0.0}));
+  // Walking with the arm at its joints (no hand target) 0.3 m off, and a tick outside loco 1 m
+  // off: in neither.
+  for (int i = 0; i < 200; ++i, ++k) metrics.update(handTick(k, false, false, {0.0, 0.3, 0.0}));
+  LocoTickInput outside = handTick(k++, true, false, {1.0, 0.0, 0.0});
+  outside.loco = false;
+  EXPECT_EQ(metrics.update(outside).ee_dev_m, 0.0);
+  Metrics m;
+  metrics.write(m);
+  EXPECT_NEAR(number(m, "ee_pos_dev_max_m"), 0.012, 1e-15);
+  EXPECT_NEAR(number(m, "ee_pos_dev_rms_m"),
+              std::sqrt((300 * 0.005 * 0.005 + 100 * 0.012 * 0.012) / 400.0), 1e-15);
+  EXPECT_EQ(number(m, "ee_pos_dev_ticks"), 400.0);
+  EXPECT_NEAR(number(m, "ee_pos_dev_all_max_m"), 0.05, 1e-15);
+}
+
+TEST(LocoMetricsTest, StoppingCountsAsWalking) {
+  LocoMetrics metrics(kDt_s, settings());
+  LocoTickInput in = handTick(0, true, false, {0.0, 0.02, 0.0});
+  in.trotting = false;  // "Stopping": neither trotting nor standing
+  metrics.update(in);
+  Metrics m;
+  metrics.write(m);
+  EXPECT_NEAR(number(m, "ee_pos_dev_max_m"), 0.02, 1e-15);
+  EXPECT_EQ(number(m, "ee_pos_dev_ticks"), 1.0);
+}
+
+TEST(LocoMetricsTest, NoHandTargetGivesZeroDeviation) {
+  LocoMetrics metrics(kDt_s, settings());
+  for (long k = 0; k < 500; ++k) metrics.update(handTick(k, false, k % 2 == 0, {0.2, 0.1, 0.3}));
+  Metrics m;
+  metrics.write(m);
+  EXPECT_EQ(number(m, "ee_pos_dev_max_m"), 0.0);
+  EXPECT_EQ(number(m, "ee_pos_dev_rms_m"), 0.0);
+  EXPECT_EQ(number(m, "ee_pos_dev_ticks"), 0.0);
+  EXPECT_EQ(number(m, "ee_pos_dev_all_max_m"), 0.0);
+}
+
+// A hand that drifts away from its world target at 0.1 m/s while the robot walks for 2 s: the
+// deviation is 0.1 t, its maximum that of the last tick and its RMS 0.1 dt sqrt(mean k^2); the
+// chicken head's expectations (issue 10: max 0.02 m, RMS 0.005 m) fail on it.
+TEST(LocoMetricsTest, AHandDriftingAwayFailsTheChickenHeadExpectations) {
+  LocoMetrics metrics(kDt_s, settings());
+  constexpr long kTicks = 1000;
+  constexpr double kDrift_m_s = 0.1;
+  double sq_sum = 0.0;
+  for (long k = 0; k < kTicks; ++k) {
+    const double d = kDrift_m_s * k * kDt_s;
+    sq_sum += d * d;
+    metrics.update(handTick(k, true, false, d * Eigen::Vector3d(0.6, 0.0, 0.8)));
+  }
+  Metrics m;
+  metrics.write(m);
+  EXPECT_NEAR(number(m, "ee_pos_dev_max_m"), kDrift_m_s * (kTicks - 1) * kDt_s, 1e-12);
+  // sum k^2 over 0..n-1 = (n-1) n (2n-1) / 6, in closed form.
+  const double n = kTicks;
+  EXPECT_NEAR(number(m, "ee_pos_dev_rms_m"),
+              kDrift_m_s * kDt_s * std::sqrt((n - 1) * (2 * n - 1) / 6.0), 1e-12);
+  EXPECT_NEAR(number(m, "ee_pos_dev_rms_m"), std::sqrt(sq_sum / n), 1e-12);
+  const std::vector<Expectation> chicken_head = {
+      {"ee_pos_dev_max_m", Expectation::Kind::Max, 0.02},
+      {"ee_pos_dev_rms_m", Expectation::Kind::Max, 0.005},
+      {"ee_pos_dev_ticks", Expectation::Kind::Min, 500}};
+  const std::vector<std::string> failed = checkExpectations(chicken_head, m);
+  ASSERT_EQ(failed.size(), 2u);
+  EXPECT_EQ(failed[0].rfind("ee_pos_dev_max_m: expected <= ", 0), 0u) << failed[0];
+  EXPECT_EQ(failed[1].rfind("ee_pos_dev_rms_m: expected <= ", 0), 0u) << failed[1];
 }
 
 TEST(LocoMetricsTest, SettingsFollowTheGait) {

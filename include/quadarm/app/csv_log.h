@@ -3,8 +3,9 @@
 // command's references (feed-forward torque, q_ref, qd_ref), the controller's compute time, and,
 // for a tracking controller, the end-effector and base references and measurements (position and
 // orientation as a rotation vector, world frame) and the planned contact forces; for a trotting
-// stack also its gait, CoM, command and footholds, and the period-averaged base velocity of the
-// trotting metrics. The header names every column with its unit.
+// stack also its gait, CoM, command and footholds, the period-averaged base velocity of the
+// trotting metrics, and what the arm follows with the simulated hand against its target. The header
+// names every column with its unit.
 #include <string>
 
 #include "quadarm/app/limit_metrics.h"

@@ -9,7 +9,10 @@
 //  - stance_slip_max_m: each foot's sliding path while it touches the ground, restarted at each
 //    new stance phase of the schedule;
 //  - touchdown timing: each scheduled touchdown against the nearest physical touchdown (rising
-//    edge of the foot's contact) within half a swing.
+//    edge of the foot's contact) within half a swing;
+//  - the chicken head (issue 10): the simulated hand's distance from the arm's world target, on
+//    ticks where the arm follows a hand target (arm_target "world" or "heading"), while walking
+//    (gait not "Standing") and over all of them.
 //
 // The arithmetic runs on plain per-tick values (LocoTickInput), so it is tested on synthetic
 // ticks; locoTickInput() reads them from the simulation, the state, the operator command and the
@@ -20,6 +23,7 @@
 #include <Eigen/Core>
 
 #include "quadarm/app/metrics.h"
+#include "quadarm/app/sim_hand.h"
 #include "quadarm/control/controller.h"
 #include "quadarm/control/operator_command.h"
 #include "quadarm/control/robot_state.h"
@@ -43,6 +47,12 @@ struct LocoMetricsSettings {
   double touchdown_tolerance_s = 0.02;
 };
 
+// What the arm follows in a trotting stack (TrackingDiagnostics::arm_target) as a number, for the
+// CSV log: "joints" 0, "world" 1, "heading" 2, anything else (nullptr, "") -1.
+int armTargetCode(const char* arm_target);
+// True for "world" and "heading": the arm follows a hand target, ee_ref_* holds it.
+bool followsHandTarget(const char* arm_target);
+
 // The settings for a trot on `gait`: its period, its swing (period x (1 - duty factor)) and its
 // contact ramp (ticks x control period), with the default settle_s.
 LocoMetricsSettings locoMetricsSettings(const plan::GaitParams& gait);
@@ -62,6 +72,10 @@ struct LocoTickInput {
   std::array<bool, control::kNumFeet> scheduled_touchdown{};  // the schedule put the foot down
   std::array<bool, control::kNumFeet> foot_contact{};      // the foot touches the ground (physics)
   std::array<double, control::kNumFeet> foot_slide_m_s{};  // |sliding velocity| of its contact
+  bool standing = false;                                   // its gait was "Standing" (loco only)
+  bool hand_target = false;  // the arm followed a hand target, "world" or "heading" (loco only)
+  Eigen::Vector3d ee_target_m = Eigen::Vector3d::Zero();  // the tracking's ee_ref_pos_m
+  Eigen::Vector3d ee_sim_m = Eigen::Vector3d::Zero();     // the simulated hand (SimHand)
 };
 
 // This tick's findings, for the CSV log.
@@ -71,14 +85,19 @@ struct LocoTick {
   Eigen::Vector3d vel_avg = Eigen::Vector3d::Zero();
   bool steady = false;  // the tick counted in the tracking errors
   std::array<bool, control::kNumFeet> foot_contact{};
+  // The simulated hand and its distance from the tracking's ee_ref_pos_m (m), every loco tick
+  // (the metrics count it only where the arm follows a hand target); 0 outside loco.
+  Eigen::Vector3d ee_sim_m = Eigen::Vector3d::Zero();
+  double ee_dev_m = 0.0;
 };
 
 // Reads one tick's inputs: the base from `state` (what the controller saw), contacts and sliding
-// from `sim` at the same instant, the command from `op`, the schedule from `tracking` (nullptr or
-// not loco: no schedule).
+// from `sim` at the same instant, the command from `op`, the schedule, the gait and the arm's
+// target from `tracking` (nullptr or not loco: none of them), and on a loco tick the hand from
+// `hand` (the simulation's `ee` site; `hand` is of `sim`).
 LocoTickInput locoTickInput(const sim::Simulation& sim, const control::RobotState& state,
                             const control::OperatorCommand& op,
-                            const control::TrackingDiagnostics* tracking);
+                            const control::TrackingDiagnostics* tracking, SimHand& hand);
 
 class LocoMetrics {
  public:
@@ -142,6 +161,9 @@ class LocoMetrics {
   std::array<bool, control::kNumFeet> contact_rose_{};  // a rising edge was seen
   std::array<PendingTouchdown, control::kNumFeet> pending_{};
   TouchdownStats touchdowns_;
+
+  long ee_dev_ticks_ = 0;  // walking ticks with a hand target
+  double ee_dev_max_m_ = 0.0, ee_dev_sq_sum_ = 0.0, ee_dev_all_max_m_ = 0.0;
 };
 
 }  // namespace quadarm::app

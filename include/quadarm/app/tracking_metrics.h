@@ -1,6 +1,8 @@
 #pragma once
 // Tracking metrics of a whole-body controller run (manipulation mode, issue 4): end-effector and
 // base errors, the torso's shift toward a target beyond reach, foot slip, the lowest EE height.
+// A run feeds it the ticks its controller is not in loco mode (TrackingDiagnostics::loco false);
+// the hand against its target while trotting is LocoMetrics' (ee_pos_dev_*).
 //
 // "Inside the arm's fixed-base reach" is decided per tick by the arm IK: the target is inside when
 // the arm alone, with the base at its pose when manipulation began, reaches it within 1 mm and
