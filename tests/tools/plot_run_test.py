@@ -14,6 +14,8 @@ FIGURES = ("ee_position.png", "base_position.png", "tracking_errors.png", "conta
 ALWAYS = ("base_position.png", "tracking_errors.png", "torques.png")
 # Figures of a trotting controller's columns (CoM and its reference, the schedule, footholds).
 TROT = ("com.png", "footholds.png")
+# The figure of a trot whose arm follows a world or heading target (the paper's Fig. 6).
+CHICKEN = ("chicken_head.png",)
 
 
 def check_png(test, path):
@@ -28,6 +30,27 @@ def check_png(test, path):
 
 def plot(log, out, *extra):
     return run([PLOT_RUN, log, "--out", out, "--quadarm", CLI, *extra])
+
+
+def write_chicken_head_log(path, arm_target_after_1s=1):
+    """A synthetic 3 s trot log with the arm-target columns of app/csv_log.cpp: the base walks
+    0.3 m forward and back around a hand target held at a world point; the arm is on its joints
+    (arm_target 0) for the first second, then follows the target (arm_target_after_1s), the
+    simulated hand within a few mm of it."""
+    target = (0.65, 0.05, 0.55)
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["t_s", "base_x_m", "base_y_m", "base_z_m", "gait_mode", "ee_ref_x_m",
+                    "ee_ref_y_m", "ee_ref_z_m", "ee_x_m", "ee_y_m", "ee_z_m", "arm_target",
+                    "ee_sim_x_m", "ee_sim_y_m", "ee_sim_z_m", "ee_dev_m"])
+        for k in range(1500):
+            t = k * 0.002
+            base = (0.3 * math.sin(2 * math.pi * t / 3.0), 0.01 * math.sin(2 * math.pi * t / 0.6),
+                    0.42 + 0.005 * math.sin(4 * math.pi * t / 0.6))
+            hand = [p + 0.004 * math.sin(7 * t + i) for i, p in enumerate(target)]
+            dev = math.dist(hand, target)
+            w.writerow([t, *base, 1, *target, *hand, 0 if t < 1.0 else arm_target_after_1s, *hand,
+                        dev])
 
 
 def add_tracking_columns(src, dst):
@@ -76,7 +99,7 @@ class PlotRunTest(unittest.TestCase):
         r = plot(self.log, out)
         self.assertEqual(r.returncode, 0, r.stderr)
         lines = r.stdout.splitlines()
-        for name in FIGURES + TROT:
+        for name in FIGURES + TROT + CHICKEN:
             path = os.path.join(out, name)
             if f"wrote {path}" in lines:
                 check_png(self, path)
@@ -108,6 +131,31 @@ class PlotRunTest(unittest.TestCase):
         for name in TROT + ("gait.png",):
             self.assertIn(f"wrote {os.path.join(out, name)}", r.stdout.splitlines())
             check_png(self, os.path.join(out, name))
+        # trot_flat holds the arm at its joints: no hand target, no Fig. 6.
+        self.assertIn("skipped chicken_head.png: no tick with a world or heading arm target "
+                      "(arm_target 1 or 2)", r.stdout.splitlines())
+        self.assertFalse(os.path.exists(os.path.join(out, "chicken_head.png")))
+
+    def test_a_world_or_heading_arm_target_gives_the_chicken_head_figure(self):
+        d = temp_dir(self)
+        for code in (1, 2):
+            log = os.path.join(d, f"chicken_{code}.csv")
+            write_chicken_head_log(log, arm_target_after_1s=code)
+            out = os.path.join(d, f"plots_{code}")
+            r = plot(log, out)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn(f"wrote {os.path.join(out, 'chicken_head.png')}", r.stdout.splitlines())
+            self.assertNotIn("chicken_head.png: no ", r.stdout)  # every part of it drawn
+            check_png(self, os.path.join(out, "chicken_head.png"))
+        # The same log with the arm on its joints throughout: skipped, saying why.
+        log = os.path.join(d, "joints.csv")
+        write_chicken_head_log(log, arm_target_after_1s=0)
+        out = os.path.join(d, "plots_joints")
+        r = plot(log, out)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("skipped chicken_head.png: no tick with a world or heading arm target "
+                      "(arm_target 1 or 2)", r.stdout.splitlines())
+        self.assertFalse(os.path.exists(os.path.join(out, "chicken_head.png")))
 
     def test_limits_file_from_quadarm_info(self):
         d = temp_dir(self)
