@@ -34,6 +34,8 @@ ArmTrackingIk::ArmTrackingIk(const model::RobotModel& model, const ArmTrackingIk
   }
   detail::requirePositive("ArmTrackingIkSettings.stop_position_m", s.stop_position_m);
   detail::requirePositive("ArmTrackingIkSettings.stop_orientation_rad", s.stop_orientation_rad);
+  detail::requirePositive("ArmTrackingIkSettings.orientation_weight_m_rad",
+                          s.orientation_weight_m_rad);
   detail::requireNonNegative("ArmTrackingIkSettings.position_margin_rad", s.position_margin_rad);
   for (int j = 0; j < kArm; ++j) {
     const model::JointLimits& lim = model_.limits(control::kFirstArmJoint + j);
@@ -119,14 +121,15 @@ const ArmReference& ArmTrackingIk::update(const model::VectorQ& q, const model::
     q_arm = q_k;
     detail::handPose(model_, d, hand);
     error = detail::poseError(target_pos_m, target_R, hand);
-    if (error.norm() > error_best_norm) {
+    const double error_norm = weighted(error).norm();
+    if (error_norm > error_best_norm) {
       q_k = q_best + 0.5 * (q_k - q_best);  // inside the box and the cap, as both ends are
       continue;
     }
     q_best = q_k;
     hand_best = hand;
     error_best = error;
-    error_best_norm = error.norm();
+    error_best_norm = error_norm;
     best_capped = step_capped;
     const bool solved = error.head<3>().norm() <= s.stop_position_m &&
                         error.tail<3>().norm() <= s.stop_orientation_rad;
@@ -134,7 +137,7 @@ const ArmReference& ArmTrackingIk::update(const model::VectorQ& q, const model::
     // iterations would refine a step that cannot be taken.
     if (solved || step_capped) break;
 
-    ArmVector dq = boundedStep(hand.J, error, s.damping, q_k);
+    ArmVector dq = boundedStep(weighted(hand.J), weighted(error), s.damping, q_k);
     const double largest = dq.cwiseAbs().maxCoeff();
     if (largest > s.max_iteration_step_rad) dq *= s.max_iteration_step_rad / largest;
     // Projection on the box of limits and bands. With q_prev inside the box every point between
@@ -169,7 +172,9 @@ const ArmReference& ArmTrackingIk::update(const model::VectorQ& q, const model::
   detail::Vector6d hand_twist_from_base;
   hand_twist_from_base.head<3>() = v.head<3>() + omega_base.cross(hand.pos_m - base_pos_m);
   hand_twist_from_base.tail<3>() = omega_base;
-  ArmVector qd = boundedStep(hand.J, target_twist - hand_twist_from_base, s.velocity_damping, q_k);
+  ArmVector qd =
+      boundedStep(weighted(hand.J), weighted(detail::Vector6d(target_twist - hand_twist_from_base)),
+                  s.velocity_damping, q_k);
 
   // Keep qd_ref the derivative of the q_ref the joints are told to follow, so that the PD's
   // damping term does not brake a joint the position term drives (or the reverse):

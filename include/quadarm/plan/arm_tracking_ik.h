@@ -49,6 +49,10 @@ struct ArmTrackingIkSettings {
   // 1 mm away, then jump, a staircase for the joint PD and for qd_ref's finite differences.
   double stop_position_m = 1e-7;
   double stop_orientation_rad = 1e-6;
+  // The weight of the orientation error against the position error (m per rad) in the IK's least
+  // squares. Below 1 the hand keeps its position first when a joint's bound (j5's band, with the
+  // arm stretched) leaves it only five degrees of freedom.
+  double orientation_weight_m_rad = 1.0;
   double speed_scale = 0.9;           // of each joint's speed limit, for the step and qd_ref
   double position_margin_rad = 0.02;  // inside the position limits (j2, j3)
 };
@@ -98,6 +102,16 @@ class ArmTrackingIk {
   // bound and moving inward).
   ArmVector boundedStep(const detail::ArmJacobian& J, const detail::Vector6d& b, double damping,
                         const ArmVector& q) const;
+
+  // Rows 3-5 (the angular ones) scaled by orientation_weight_m_rad.
+  detail::Vector6d weighted(detail::Vector6d v) const {
+    v.tail<3>() *= settings_.orientation_weight_m_rad;
+    return v;
+  }
+  detail::ArmJacobian weighted(detail::ArmJacobian J) const {
+    J.bottomRows<3>() *= settings_.orientation_weight_m_rad;
+    return J;
+  }
 
   const model::RobotModel& model_;
   ArmTrackingIkSettings settings_;
