@@ -81,6 +81,11 @@ Eigen::Vector3d ArmTarget::governBaseVelocity(const model::RobotDynamics& dyn,
   for (int i = 0; i < kNumArmJoints; ++i) {
     scale = std::min(scale,
                      scaleToCap(std::abs(qd[i]), params_.follow_speed_margin * qd_max_rad_s_[i]));
+    const double room_rad =
+        qd[i] > 0.0 ? ik_.qMax_rad()[i] - q_ref_[i] : q_ref_[i] - ik_.qMin_rad()[i];
+    const double brake_rad_s = std::sqrt(2.0 * params_.joint_brake_acc_rad_s2 *
+                                         std::max(0.0, room_rad - params_.joint_room_margin_rad));
+    scale = std::min(scale, scaleToCap(std::abs(qd[i]), brake_rad_s));
   }
   // Reach: the shoulder moves with the base (v_b + w x r); the target does not. The distance
   // from the shoulder to the target may grow toward reach_max and shrink toward reach_min only

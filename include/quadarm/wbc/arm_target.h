@@ -34,6 +34,15 @@ struct ArmTargetParams {
   double reach_min_m = 0.25;
   double reach_max_m = 0.75;
   double base_brake_acc_m_s2 = 1.0;  // the base's braking toward the reach boundary (m/s^2)
+  // ... and each arm joint's braking toward the box the IK keeps it in (its position limits and
+  // the singular bands, plan::ArmTrackingIk::qMin_rad / qMax_rad): the base walks only as far
+  // as the arm can follow without a joint reaching its bound (rad/s^2). Moving the base back from
+  // a forward hand turns j5 toward its band; without this the IK stopped there with the hand
+  // 3 cm off its target while the base walked on.
+  // The trot does not stop at once (it steps on while the CoM still moves, some 5 cm at 0.1 m/s),
+  // so the braking is gentle and ends short of the bound by joint_room_margin_rad.
+  double joint_brake_acc_rad_s2 = 0.5;
+  double joint_room_margin_rad = 0.1;
 };
 
 // The heading frame the Heading target rides in: on the ground under the base, turned by yaw.

@@ -60,7 +60,14 @@ struct TrotConfig : CoreConfig {
   PoseGains orientation_gains{0.0, 0.0, 400.0, 40.0};
   MomentumGains momentum_gains;
   PointGains arm_gains{400.0, 40.0};
-  ArmTargetParams arm;  // the arm's reference: hold, chicken head, heading frame
+  // The arm's reference: hold, chicken head, heading frame. The hand's position counts more than
+  // its orientation (0.3 m/rad): walking back from a forward hand brought j5 to its band, and
+  // with equal weights the IK gave up 3 cm of position to keep the orientation.
+  ArmTargetParams arm = [] {
+    ArmTargetParams p;
+    p.ik.orientation_weight_m_rad = 0.3;
+    return p;
+  }();
   // The heading frame's origin follows the shaped command and is pulled toward the measured base
   // at this rate (1/s), so that a heading-frame hand target moves smoothly with the walk, not
   // with the trunk's sway, and does not drift away from the robot.
