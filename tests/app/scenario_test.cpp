@@ -117,10 +117,26 @@ TEST(ScenarioTest, EventNeedsExactlyOneKind) {
   const std::string msg = errorOf(
       "format_version: 1\nscene: flat\nduration_s: 1\ntimeline:\n  - {at_s: 0.5, mode: stand, "
       "base_velocity: {vx_m_s: 0.1}}\n");
-  EXPECT_NE(
-      msg.find("expected exactly one of ee_twist, base_velocity, mode, arm_target, push, random_teleop, found 2 of them"),
-      std::string::npos)
+  EXPECT_NE(msg.find("expected exactly one of ee_twist, base_velocity, mode, arm_target, push, "
+                     "random_teleop, found 2 of them"),
+            std::string::npos)
       << msg;
+}
+
+TEST(ScenarioTest, ArmTargetEvent) {
+  const Scenario s = loadScenario(
+      writeScenario("arm.yaml",
+                    "format_version: 1\nscene: flat\nduration_s: 1\ntimeline:\n"
+                    "  - {at_s: 0.5, arm_target: heading}\n  - {at_s: 0.2, arm_target: world}\n"));
+  ASSERT_EQ(s.timeline.size(), 2u);
+  EXPECT_EQ(s.timeline[0].kind, TimelineEvent::Kind::ArmTarget);
+  EXPECT_EQ(s.timeline[0].arm_target, control::ArmTarget::World);
+  EXPECT_EQ(s.timeline[1].arm_target, control::ArmTarget::Heading);
+  const std::string msg = errorOf(
+      "format_version: 1\nscene: flat\nduration_s: 1\ntimeline:\n  - {at_s: 0.5, arm_target: "
+      "wrold}\n");
+  EXPECT_NE(msg.find("timeline[0].arm_target"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("wrold"), std::string::npos) << msg;
 }
 
 TEST(ScenarioTest, WrongFormatVersion) {

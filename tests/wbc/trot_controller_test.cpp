@@ -1,6 +1,7 @@
 // The trotting controller (issue 9): 3 s of closed-loop trotting on flat ground without a fall,
 // at the commanded speed, with the feet actually leaving the ground and the limits kept; a tick
-// that allocates nothing through lift-offs, touchdowns and replans.
+// that allocates nothing through lift-offs, touchdowns and replans; the chicken head (issue 10):
+// 3 s of trotting forward and back with the hand held at a world point by the arm's IK.
 #include <gtest/gtest.h>
 
 #include "alloc_counter.h"
@@ -55,6 +56,69 @@ TEST(TrotControllerTest, TrotsForwardThreeSecondsAtTheCommandedSpeed) {
   EXPECT_EQ(sim.counters().torque_clipped_ticks, 0);
 }
 
+// The hand's world position at the simulation's state, by MuJoCo's forward kinematics.
+Eigen::Vector3d simulatedHand_m(const sim::Simulation& sim, mjData* scratch) {
+  const mjModel& m = robot().mj();
+  for (int i = 0; i < control::kNq; ++i) scratch->qpos[i] = sim.state().q[i];
+  mj_kinematics(&m, scratch);
+  return Eigen::Vector3d(scratch->site_xpos + 3 * robot().eeSite());
+}
+
+struct WalkAroundTheHand {
+  double hand_dev_max_m = 0.0;     // from where the hand was at the start
+  double base_travel_max_m = 0.0;  // the base's largest distance from its start
+};
+
+// The robot stands 0.5 s (it settles from the stand pose, the base moving 3 cm back), then trots
+// 1.25 s forward at 0.1 m/s and 1.25 s back, with the arm on `target` from the start. The hand
+// is judged from where it was at 0.5 s.
+WalkAroundTheHand walkAroundTheHand(control::ArmTarget target) {
+  sim::Simulation sim(kModels + "/scenes/flat.xml", sim::SimConfig{});
+  sim.reset(robot().standPose(), model::VectorV::Zero());
+  TrotController controller(robot(), TrotConfig{});
+  controller.reset(sim.state());
+  model::MjDataPtr scratch = model::makeData(&robot().mj());
+  Eigen::Vector3d hand0 = Eigen::Vector3d::Zero();
+  Eigen::Vector2d base0 = Eigen::Vector2d::Zero();
+  control::JointCommand command;
+  control::OperatorCommand op;
+  op.mode = control::Mode::LocoManipulation;
+  op.arm_target = target;
+  WalkAroundTheHand out;
+  while (sim.time_s() < 3.0 - 1e-9) {
+    const double t_s = sim.time_s();
+    if (std::abs(t_s - 0.5) < 1e-9) {
+      hand0 = simulatedHand_m(sim, scratch.get());
+      base0 = sim.state().q.head<2>();
+    }
+    op.base_velocity = Eigen::Vector3d(t_s < 0.5 ? 0.0 : t_s < 1.75 ? 0.1 : -0.1, 0.0, 0.0);
+    controller.compute(sim.state(), op, command);
+    EXPECT_TRUE(command.tau_ff_Nm.allFinite());
+    if (!sim.stepControlPeriod(command)) {
+      ADD_FAILURE() << sim.counters().fall_reason;
+      break;
+    }
+    if (t_s < 0.5) continue;
+    out.hand_dev_max_m =
+        std::max(out.hand_dev_max_m, (simulatedHand_m(sim, scratch.get()) - hand0).norm());
+    out.base_travel_max_m =
+        std::max(out.base_travel_max_m, (sim.state().q.head<2>() - base0).norm());
+  }
+  EXPECT_EQ(controller.counters().qp_fallback_ticks, 0);
+  EXPECT_EQ(controller.counters().torque_saturated_ticks, 0);
+  EXPECT_EQ(controller.counters().friction_violation_ticks, 0);
+  return out;
+}
+
+TEST(TrotControllerTest, ChickenHeadHoldsTheHandAtItsWorldPointWhileTheBaseTrots) {
+  const WalkAroundTheHand world = walkAroundTheHand(control::ArmTarget::World);
+  EXPECT_GT(world.base_travel_max_m, 0.08);  // the base walked away from the hand and back
+  EXPECT_LT(world.hand_dev_max_m, 0.01);     // while the hand stayed within 1 cm
+  // The same walk with the arm held at its joint angles carries the hand with the base.
+  const WalkAroundTheHand joints = walkAroundTheHand(control::ArmTarget::Joints);
+  EXPECT_GT(joints.hand_dev_max_m, 0.08);
+}
+
 TEST(TrotControllerTest, TickAllocatesNothingThroughLiftOffsTouchdownsAndReplans) {
   sim::Simulation sim(kModels + "/scenes/flat.xml", sim::SimConfig{});
   sim.reset(robot().standPose(), model::VectorV::Zero());
@@ -63,6 +127,8 @@ TEST(TrotControllerTest, TickAllocatesNothingThroughLiftOffsTouchdownsAndReplans
   control::JointCommand command;
   control::OperatorCommand op;
   op.base_velocity = Eigen::Vector3d(0.2, 0.0, 0.3);
+  op.arm_target = control::ArmTarget::World;  // the IK and the arm's base-velocity governor too
+  op.ee_twist << 0.01, 0.0, 0.0, 0.0, 0.0, 0.0;
   controller.compute(sim.state(), op, command);
   ASSERT_TRUE(sim.stepControlPeriod(command));
   long touchdowns = 0;
