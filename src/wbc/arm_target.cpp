@@ -16,6 +16,18 @@ using L = VarLayout;
 
 namespace {
 
+double yawOf(const Eigen::Matrix3d& R) {
+  return std::atan2(R(1, 0), R(0, 0));
+}
+
+// The horizontal offset of p from the base, in the base's heading frame.
+Eigen::Vector3d headingOffset(const model::RobotDynamics& dyn, const Eigen::Vector3d& p) {
+  const double yaw = yawOf(dyn.base_R);
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  const Eigen::Vector3d d = p - dyn.base_pos_m;
+  return Eigen::Vector3d(c * d.x() + s * d.y(), -s * d.x() + c * d.y(), 0.0);
+}
+
 Eigen::Matrix3d yawMatrix(double yaw_rad) {
   return Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
 }
@@ -50,6 +62,7 @@ void ArmTarget::anchor(const model::RobotDynamics& dyn, const model::VectorQ& q,
   ik_.reset(q_ref_);
   target_pos_m_ = dyn.ee_pos_m;
   target_R_ = dyn.ee_R;
+  anchor_offset_m_ = headingOffset(dyn, dyn.ee_pos_m);
   const Eigen::Vector3d shoulder(dyn.mjdata().xpos + 3 * shoulder_body_);
   if (source_ == control::ArmTarget::Heading) {
     const Eigen::Matrix3d Rt = yawMatrix(h.yaw_rad).transpose();
@@ -59,11 +72,21 @@ void ArmTarget::anchor(const model::RobotDynamics& dyn, const model::VectorQ& q,
   }
 }
 
+Eigen::Vector3d ArmTarget::returnVelocity(const model::RobotDynamics& dyn) const {
+  const Eigen::Vector3d e = headingOffset(dyn, target_pos_m_) - anchor_offset_m_;
+  const double distance = e.norm();
+  if (distance <= params_.return_deadband_m) return Eigen::Vector3d::Zero();
+  const double speed = std::min(params_.return_speed_max_m_s,
+                                params_.return_gain_1_s * (distance - params_.return_deadband_m));
+  return e * (speed / distance);
+}
+
 Eigen::Vector3d ArmTarget::governBaseVelocity(const model::RobotDynamics& dyn,
                                               double heading_yaw_rad,
-                                              const Eigen::Vector3d& base_velocity) {
+                                              const Eigen::Vector3d& operator_velocity) {
   base_scale_ = 1.0;
-  if (source_ != control::ArmTarget::World) return base_velocity;
+  if (source_ != control::ArmTarget::World) return operator_velocity;
+  const Eigen::Vector3d& base_velocity = operator_velocity;
   // The hand's twist, arm still, when the base moves with the command: v_b + w x (p - p_base).
   const Eigen::Vector3d v_b =
       yawMatrix(heading_yaw_rad) * Eigen::Vector3d(base_velocity.x(), base_velocity.y(), 0.0);
@@ -106,7 +129,10 @@ Eigen::Vector3d ArmTarget::governBaseVelocity(const model::RobotDynamics& dyn,
         scaleToCap(-growth, std::sqrt(2.0 * a * std::max(0.0, distance - params_.reach_min_m))));
   }
   base_scale_ = scale;
-  return scale * base_velocity;
+  // The return is added after the scaling: it moves the base back toward the hand, which relaxes
+  // the arm, while the linearised joint rates near a stretched elbow can point either way (the
+  // scaling held a base 0.35 m from where the hand needed it, j3 on its band, at 0.004 m/s).
+  return scale * base_velocity + returnVelocity(dyn);
 }
 
 void ArmTarget::fillGovernorInput(const model::RobotDynamics& dyn,
@@ -162,7 +188,8 @@ void ArmTarget::update(const model::RobotDynamics& dyn, const model::VectorQ& q,
   }
   const plan::ArmReference& ref = ik_.update(q, v, target_pos_m_, target_R_, twist, dt_s);
   q_ref_ = ref.q_rad;
-  qd_ref_ = ref.qd_rad_s;
+  const double tau_s = params_.qd_ref_filter_s;
+  qd_ref_ += (dt_s / (dt_s + tau_s)) * (ref.qd_rad_s - qd_ref_);
 }
 
 }  // namespace quadarm::wbc

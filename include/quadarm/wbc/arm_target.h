@@ -14,7 +14,12 @@
 // base velocity is scaled down (direction kept) so that the arm joint rates that hold the hand
 // still against it stay within follow_speed_margin of their limits, and so that the target stays
 // within the arm's reach (a shell around the shoulder), braking at base_brake_acc_m_s2 toward its
-// boundary. What is refused is reported (baseVelocityScale).
+// boundary. What is refused is reported (baseVelocityScale). And the base comes back: a push, or
+// the trot stepping on after a stop, carries it away from the hand with no command to undo it,
+// so once the target's offset from the base (heading frame) leaves the one it had at the switch
+// by more than return_deadband_m, a velocity toward that offset is added to the operator's
+// (return_gain_1_s per metre beyond the deadband, at most return_speed_max_m_s). The operator
+// moving the target far makes the base follow the same way.
 #include "quadarm/control/operator_command.h"
 #include "quadarm/control/robot_state.h"
 #include "quadarm/model/robot_dynamics.h"
@@ -42,7 +47,17 @@ struct ArmTargetParams {
   // The trot does not stop at once (it steps on while the CoM still moves, some 5 cm at 0.1 m/s),
   // so the braking is gentle and ends short of the bound by joint_room_margin_rad.
   double joint_brake_acc_rad_s2 = 0.5;
-  double joint_room_margin_rad = 0.1;
+  double joint_room_margin_rad = 0.2;
+  // qd_ref passes a first-order low-pass of this time constant (s). Against a target it cannot
+  // quite reach (a joint on its bound) the IK's reference alternated between two points from one
+  // tick to the next, and the joint PD's damping term turned that into arm torques stepping by
+  // 1 Nm every tick: 3697 chatter ticks in 120 s of random chicken-head input, 68 with the
+  // filter. Its lag at 0.1 m/s of base speed is about 1 mm of hand position. The alternation
+  // itself is not yet understood (issue 10 note).
+  double qd_ref_filter_s = 0.01;
+  double return_deadband_m = 0.15;
+  double return_gain_1_s = 1.0;
+  double return_speed_max_m_s = 0.1;
 };
 
 // The heading frame the Heading target rides in: on the ground under the base, turned by yaw.
@@ -63,7 +78,7 @@ class ArmTarget {
   // The operator's base velocity [vx, vy (heading frame, m/s), yaw rate (rad/s)] scaled down to
   // what the arm can follow with a world target; unchanged otherwise. Allocates nothing.
   Eigen::Vector3d governBaseVelocity(const model::RobotDynamics& dyn, double heading_yaw_rad,
-                                     const Eigen::Vector3d& base_velocity);
+                                     const Eigen::Vector3d& operator_velocity);
 
   // One tick: switches source when op.arm_target changed, moves the target by op.ee_twist, and
   // computes the arm's joint reference. Allocates nothing.
@@ -83,6 +98,9 @@ class ArmTarget {
 
  private:
   void anchor(const model::RobotDynamics& dyn, const model::VectorQ& q, const HeadingFrame& h);
+  // The base velocity [vx, vy, 0] (base heading frame) that brings the target's offset from the
+  // base back within return_deadband_m of the one at the switch; zero inside it.
+  Eigen::Vector3d returnVelocity(const model::RobotDynamics& dyn) const;
   // The governor's input in the target's frame (world, or heading for Heading).
   void fillGovernorInput(const model::RobotDynamics& dyn, const control::OperatorCommand& op,
                          const Eigen::Matrix3d& R_frame, const Eigen::Vector3d& origin_m,
@@ -101,6 +119,7 @@ class ArmTarget {
   Eigen::Vector3d target_pos_m_ = Eigen::Vector3d::Zero();
   Eigen::Matrix3d target_R_ = Eigen::Matrix3d::Identity();
   double base_scale_ = 1.0;
+  Eigen::Vector3d anchor_offset_m_ = Eigen::Vector3d::Zero();  // target - base, heading frame
 };
 
 }  // namespace quadarm::wbc

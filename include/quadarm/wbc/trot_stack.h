@@ -61,11 +61,11 @@ struct TrotConfig : CoreConfig {
   MomentumGains momentum_gains;
   PointGains arm_gains{400.0, 40.0};
   // The arm's reference: hold, chicken head, heading frame. The hand's position counts more than
-  // its orientation (0.3 m/rad): walking back from a forward hand brought j5 to its band, and
+  // its orientation (0.1 m/rad): walking back from a forward hand brought j5 to its band, and
   // with equal weights the IK gave up 3 cm of position to keep the orientation.
   ArmTargetParams arm = [] {
     ArmTargetParams p;
-    p.ik.orientation_weight_m_rad = 0.3;
+    p.ik.orientation_weight_m_rad = 0.1;
     return p;
   }();
   // The heading frame's origin follows the shaped command and is pulled toward the measured base
