@@ -22,6 +22,12 @@ void clampNorm(double max, Eigen::Ref<Eigen::Vector3d> v) {
 
 }  // namespace
 
+// The internal forces the tasks leave free change smoothly, and a switch from the trot
+// (ModeSupervisor) takes over its force distribution instead of stepping to its own.
+ManipulationConfig::ManipulationConfig() {
+  regularisation.force_continuity = 0.98;
+}
+
 ManipulationStack::ManipulationStack(const model::RobotModel& model,
                                      const ManipulationConfig& config)
     : model_(model), config_(config), governor_(config.ee_limits) {

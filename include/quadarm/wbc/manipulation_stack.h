@@ -21,6 +21,7 @@
 namespace quadarm::wbc {
 
 struct ManipulationConfig : CoreConfig {
+  ManipulationConfig();  // the regularisation's force_continuity at 0.98, as the trot's
   PoseGains ee_gains{2000.0, 90.0, 1000.0, 75.0};
   PoseGains base_gains{400.0, 100.0, 400.0, 100.0};
   double ee_ki_lin = 15000.0;          // 1/s^3; Routh: stable while < kp * kd

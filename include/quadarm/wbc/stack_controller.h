@@ -30,6 +30,7 @@ class StackController : public control::Controller, public HqpController {
   // The solver's settings, for tools and tests (for example, to provoke a failing QP).
   qp::HqpSettings& solverSettings() { return core_.solverSettings(); }
   const VectorY& lastSolution() const { return core_.lastSolution(); }
+  void continueFrom(const VectorY& y) { core_.continueFrom(y); }
   const WholeBodyCore& core() const { return core_; }
   const Stack& stack() const { return stack_; }
 

@@ -83,6 +83,13 @@ class WholeBodyCore {
   WholeBodyCore(const model::RobotModel& model, const CoreConfig& config, TaskStack& stack);
 
   void reset(const control::RobotState& state);
+  // After reset: the last solution of the controller this one takes over from (a mode switch),
+  // so that its forces seed the regularisation's force continuity (and the fallback's hold)
+  // instead of the first tick finding its own force distribution from nothing.
+  void continueFrom(const VectorY& y) {
+    y_ = y;
+    have_solution_ = true;
+  }
   void compute(const control::RobotState& state, const control::OperatorCommand& op,
                control::JointCommand& command);
 
