@@ -19,6 +19,7 @@ quadarm_test(app_tests SOURCES app/scenario_test.cpp app/cli_test.cpp app/cli_in
 target_compile_definitions(app_tests PRIVATE QUADARM_HQP_SOLVE="$<TARGET_FILE:hqp_solve>")
 quadarm_test(wbc_tests SOURCES wbc/stand_controller_test.cpp wbc/tasks_test.cpp
                         wbc/manipulation_controller_test.cpp wbc/trot_controller_test.cpp
+                        wbc/mode_supervisor_test.cpp
              LIBS quadarm_wbc quadarm_sim)
 add_dependencies(app_tests quadarm hqp_solve)
 
@@ -30,7 +31,7 @@ add_dependencies(fuzz_tests quadarm hqp_solve)
 
 # The paper's experiments as closed-loop checks: each scenario's own `expect` block decides.
 foreach(scenario stand manip_teleop manip_reach_ground manip_reach_far manip_fast manip_payload
-                 manip_push trot_flat trot_push chicken_head)
+                 manip_push trot_flat trot_push chicken_head mode_switch)
   add_test(NAME scenario_${scenario}
            COMMAND quadarm run ${PROJECT_SOURCE_DIR}/scenarios/${scenario}.yaml --headless)
 endforeach()

@@ -45,7 +45,7 @@ void CsvLog::writeHeader() {
   header_written_ = true;
   const model::RobotModel& model = model_;
   const control::TrackingDiagnostics* tracking = header_tracking_;
-  loco_ = tracking != nullptr && tracking->loco;
+  loco_ = tracking != nullptr && (tracking->loco || tracking->may_trot);
   std::ofstream& out = file_.stream();
   out << "t_s";
   for (const char* c : kBaseQ) out << ',' << c;

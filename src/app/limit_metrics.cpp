@@ -77,13 +77,17 @@ const LimitTick& LimitMetrics::update(const sim::Simulation& sim, const control:
   }
 
   if (tracking != nullptr) {
-    if (!tracking_seen_) {
-      num_levels_ = tracking->num_levels;
-      for (int p = 0; p < num_levels_; ++p) level_names_[p] = tracking->level_names[p];
-      tracking_seen_ = true;
-    }
-    for (int p = 0; p < num_levels_; ++p) {
-      slack_max_[p] = std::max(slack_max_[p], tracking->level_slack[p]);
+    tracking_seen_ = true;
+    for (int p = 0; p < tracking->num_levels; ++p) {
+      // The names' storage is the controller's (static for a run): compare, then copy once.
+      const char* name = tracking->level_names[p];
+      int i = 0;
+      while (i < num_levels_ && level_names_[i] != name) ++i;
+      if (i == num_levels_) {
+        if (num_levels_ == kMaxLevelNames) continue;
+        level_names_[num_levels_++] = name;
+      }
+      slack_max_[i] = std::max(slack_max_[i], tracking->level_slack[p]);
     }
     refused_max_m_ = std::max(refused_max_m_, tracking->ee_refused_m);
     refused_max_rad_ = std::max(refused_max_rad_, tracking->ee_refused_rad);

@@ -234,6 +234,8 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
   m["nonfinite_state_ticks"] = cc.nonfinite_state_ticks;
   m["qp_fallback_ticks"] = cc.qp_fallback_ticks;
   m["qp_partial_ticks"] = cc.qp_partial_ticks;
+  m["mode_switches"] = cc.mode_switches;
+  m["mode_events_refused"] = cc.mode_events_refused;
   m["torque_saturated_ticks"] = cc.torque_saturated_ticks;
   m["friction_violation_ticks"] = cc.friction_violation_ticks;
   m["self_collision_ticks"] = sc.self_collision_ticks;

@@ -67,8 +67,11 @@ class LimitMetrics {
   control::JointCommand::JointVector tau_prev_ = control::JointCommand::JointVector::Zero();
   std::array<bool, control::kNumFeet> stance_prev_{true, true, true, true};
   std::array<double, control::kNumFeet> slip_path_m_{};
-  std::array<std::string, control::kMaxReportedLevels> level_names_;
-  std::array<double, control::kMaxReportedLevels> slack_max_{};
+  // By level name, in order of first appearance: a run that switches modes (wbc/mode_supervisor.h)
+  // reports the levels of both stacks, each under its own name. Room for two stacks' levels.
+  static constexpr int kMaxLevelNames = 2 * control::kMaxReportedLevels;
+  std::array<std::string, kMaxLevelNames> level_names_;
+  std::array<double, kMaxLevelNames> slack_max_{};
   int num_levels_ = 0;
   double refused_max_m_ = 0.0, refused_max_rad_ = 0.0;
   bool tracking_seen_ = false;

@@ -25,6 +25,10 @@ struct ControllerCounters {
   // Ticks where a commanded stance force left the controller's friction pyramid or its normal
   // force bounds, or a swing foot was commanded a force (relative tolerance 1e-6).
   long friction_violation_ticks = 0;
+  // Mode switches taken, and mode events refused (wbc/mode_supervisor.h); 0 for one-mode
+  // controllers.
+  long mode_switches = 0;
+  long mode_events_refused = 0;
 };
 
 // Levels of a whole-body controller's HQP reported per tick, at most this many.
@@ -62,7 +66,9 @@ struct TrackingDiagnostics {
   bool ee_at_boundary = false;  // the reachable set stopped the reference this tick
 
   // Trotting (a loco stack); left at these defaults by the other modes.
-  bool loco = false;           // the fields below are a trotting stack's
+  bool loco = false;  // the fields below are a trotting stack's
+  // The controller may trot in this run (it switches modes): logs keep the trot's columns.
+  bool may_trot = false;
   const char* gait_mode = "";  // "Standing", "Trotting", "Stopping" (static storage)
   Eigen::Vector3d base_vel_cmd = Eigen::Vector3d::Zero();   // [vx, vy (m/s) heading, yaw rate]
   Eigen::Vector3d com_ref_pos_m = Eigen::Vector3d::Zero();  // the MPC's CoM reference, world
