@@ -32,9 +32,19 @@ double baseYawRate_rad_s(const model::RobotDynamics& dyn) {
   return (dyn.base_R * Eigen::Vector3d(w[0], w[1], w[2])).z();
 }
 
-plan::LipMpcParams mpcParamsFor(const TrotConfig& config) {
+// The CoM's height above the mean foot height at the model's stand pose (m).
+double standComHeight_m(const model::RobotModel& model) {
+  model::RobotDynamics dyn(model);
+  dyn.update(model::withUnitQuaternion(model.standPose()), model::VectorV::Zero());
+  double feet_z_m = 0.0;
+  for (int f = 0; f < kNumFeet; ++f) feet_z_m += dyn.foot_pos_m[f].z() / kNumFeet;
+  return dyn.com_pos_m.z() - feet_z_m;
+}
+
+plan::LipMpcParams mpcParamsFor(const model::RobotModel& model, const TrotConfig& config) {
   plan::LipMpcParams p = config.mpc;
   p.step_duration_s = 0.5 * config.gait.period_s;  // a trot steps twice per period
+  if (config.com_height_from_stand) p.com_height_m = standComHeight_m(model);
   return p;
 }
 
@@ -47,7 +57,7 @@ TrotConfig::TrotConfig() {
 TrotStack::TrotStack(const model::RobotModel& model, const TrotConfig& config)
     : config_(config),
       gait_(config_.gait),
-      mpc_(mpcParamsFor(config_)),
+      mpc_(mpcParamsFor(model, config_)),
       swing_{plan::SwingTrajectory(config_.swing), plan::SwingTrajectory(config_.swing),
              plan::SwingTrajectory(config_.swing), plan::SwingTrajectory(config_.swing)},
       arm_(model, config_.arm) {
@@ -69,13 +79,9 @@ void TrotStack::reset(const model::RobotDynamics& dyn, const model::VectorQ& q) 
   gait_.reset();
   ground_z_m_ = 0.0;
   for (int f = 0; f < kNumFeet; ++f) ground_z_m_ += dyn.foot_pos_m[f].z() / kNumFeet;
-  com_height_m_ =
-      config_.com_height_from_stand ? dyn.com_pos_m.z() - ground_z_m_ : config_.mpc.com_height_m;
-  if (config_.com_height_from_stand) {
-    plan::LipMpcParams p = mpcParamsFor(config_);
-    p.com_height_m = com_height_m_;
-    mpc_ = plan::LipMpc(p);  // setup, not a tick: may allocate
-  }
+  // The height is the MPC's, set at construction: a reset is also a mode switch, in a tick,
+  // and from a state far from the stand pose (a fuzzed one) the measured height was negative.
+  com_height_m_ = mpc_.params().com_height_m;
   const double yaw = yawOf(dyn.base_R);
   mpc_.reset(t_s_, dyn.com_pos_m, yaw);
   yaw_ref_rad_ = yaw;

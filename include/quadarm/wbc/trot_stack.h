@@ -51,7 +51,7 @@ struct TrotConfig : CoreConfig {
     p.foot_reach_radius_m = 0.2;
     return p;
   }();
-  bool com_height_from_stand = true;  // h = the measured CoM height above the feet at reset
+  bool com_height_from_stand = true;  // h = the CoM height above the feet at the model's stand pose
   // Lands exactly at the foothold (the stance feet's contact height): aiming below it pressed a
   // foot into the ground before its scheduled touchdown, with a force the controller did not
   // know, which it then took over in one tick.
