@@ -6,8 +6,10 @@
 // The states: configurations within and up to 0.5 rad beyond the joint ranges, joint velocities
 // up to three times their limits, random base poses (height, tilt up to 0.5 rad, any yaw) and
 // twists, NaN or inf in 1 % of them; the operator: random EE twists up to the scenario format's
-// limits (2 m/s, 5 rad/s). The controller runs on, tick after tick, as it would under a storm of
-// bad estimates, and is reset every 1000 ticks.
+// limits (2 m/s, 5 rad/s), random base velocities (up to 0.5 m/s, 0.6 rad/s), and a random mode
+// (every 200 ticks) and arm target (every 300), so that the mode supervisor passes through all of
+// its states and both stacks, the trot's IK included, see the storm. The controller runs on, tick
+// after tick, as it would under a storm of bad estimates, and is reset every 1000 ticks.
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -21,7 +23,7 @@
 #include "alloc_counter.h"
 #include "quadarm/app/metrics.h"
 #include "quadarm/app/scenario.h"
-#include "quadarm/wbc/manipulation_controller.h"
+#include "quadarm/wbc/mode_supervisor.h"
 
 namespace {
 
@@ -68,7 +70,7 @@ quadarm::control::RobotState randomState(const quadarm::model::RobotModel& robot
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Random-tick fuzz of the whole-body controller (manipulation mode)"};
+  CLI::App app{"Random-tick fuzz of the whole-body controller (all its modes)"};
   long ticks = 1000000;
   unsigned seed = 1;
   app.add_option("--ticks", ticks, "Number of random ticks")->check(CLI::Range(1L, 100000000L));
@@ -77,8 +79,9 @@ int main(int argc, char** argv) {
 
   try {
     const quadarm::model::RobotModel robot(quadarm::app::modelsDir() + "/quadarm.xml");
-    quadarm::wbc::ManipulationConfig config;
-    quadarm::wbc::ManipulationController controller(robot, config);
+    quadarm::wbc::ModeSupervisor controller(robot, quadarm::wbc::ManipulationConfig{},
+                                            quadarm::wbc::TrotConfig{},
+                                            quadarm::control::Mode::Manipulation);
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> unit(-1.0, 1.0);
     Counts c;
@@ -93,6 +96,15 @@ int main(int argc, char** argv) {
       state.t_s = 0.002 * k;
       for (int i = 0; i < 3; ++i) op.ee_twist[i] = 2.0 * unit(rng);
       for (int i = 3; i < 6; ++i) op.ee_twist[i] = 5.0 * unit(rng);
+      op.base_velocity << 0.5 * unit(rng), 0.3 * unit(rng), 0.6 * unit(rng);
+      if (k % 200 == 0) {
+        op.mode =
+            static_cast<quadarm::control::Mode>(std::uniform_int_distribution<int>(0, 2)(rng));
+      }
+      if (k % 300 == 0) {
+        op.arm_target =
+            static_cast<quadarm::control::ArmTarget>(std::uniform_int_distribution<int>(0, 2)(rng));
+      }
       const bool finite_state = quadarm::control::isFinite(state);
       if (!finite_state) ++c.nonfinite_states;
       try {
@@ -106,8 +118,9 @@ int main(int argc, char** argv) {
         controller.compute(state, op, command);
         tick_cpu_us.push_back(quadarm::app::threadCpuTime_us() - cpu0_us);
         c.allocations += static_cast<long>(scope.allocations());
-      } catch (const std::exception&) {
-        ++c.exceptions;
+      } catch (const std::exception& e) {
+        if (c.exceptions++ == 0)
+          std::fprintf(stderr, "first exception (tick %ld): %s\n", k, e.what());
         continue;
       }
       ++c.ticks;
