@@ -14,7 +14,7 @@ quadarm_test(model_tests SOURCES model/input_file_test.cpp model/robot_dynamics_
                           model/robot_model_test.cpp LIBS quadarm_model)
 quadarm_test(sim_tests SOURCES sim/simulation_test.cpp LIBS quadarm_sim quadarm_wbc)
 quadarm_test(app_tests SOURCES app/scenario_test.cpp app/cli_test.cpp app/cli_input_test.cpp
-                        app/timeline_test.cpp app/loco_metrics_test.cpp
+                        app/timeline_test.cpp app/loco_metrics_test.cpp app/random_teleop_test.cpp
                         app/limit_metrics_test.cpp app/csv_log_test.cpp LIBS quadarm_app)
 target_compile_definitions(app_tests PRIVATE QUADARM_HQP_SOLVE="$<TARGET_FILE:hqp_solve>")
 quadarm_test(wbc_tests SOURCES wbc/stand_controller_test.cpp wbc/tasks_test.cpp
@@ -45,6 +45,9 @@ endforeach()
 foreach(seed 1 2)
   add_test(NAME scenario_trot_soak_20s_seed${seed}
            COMMAND quadarm run ${PROJECT_SOURCE_DIR}/scenarios/trot_soak.yaml --headless
+                   --duration 20 --seed ${seed})
+  add_test(NAME scenario_locomanip_soak_20s_seed${seed}
+           COMMAND quadarm run ${PROJECT_SOURCE_DIR}/scenarios/locomanip_soak.yaml --headless
                    --duration 20 --seed ${seed})
 endforeach()
 add_test(NAME scenario_manip_abuse_20s

@@ -7,10 +7,11 @@
 namespace quadarm::app {
 namespace {
 
-constexpr double kLetGoProbability = 0.2;    // share of twists that are zero
-constexpr unsigned kSeedMix = 1000003u;      // a prime: run seeds spread the event seeds apart
-constexpr unsigned kBaseSeedOffset = 7919u;  // the base velocities' own stream
-constexpr double kStopProbability = 0.25;    // share of base velocity commands that stop
+constexpr double kLetGoProbability = 0.2;      // share of twists that are zero
+constexpr unsigned kSeedMix = 1000003u;        // a prime: run seeds spread the event seeds apart
+constexpr unsigned kBaseSeedOffset = 7919u;    // the base velocities' own stream
+constexpr unsigned kModeSeedOffset = 104729u;  // the mode switches' own stream
+constexpr double kStopProbability = 0.25;      // share of base velocity commands that stop
 
 Eigen::Vector3d randomDirection(std::mt19937& rng) {
   std::normal_distribution<double> normal(0.0, 1.0);
@@ -76,6 +77,32 @@ std::vector<TimelineEvent> expandRandomTeleop(const TimelineEvent& event, unsign
                            velocity.base_velocity.z() = in(-1.0, 1.0) * r.base_yaw_rate_max_rad_s;
                          }
                        });
+  }
+
+  // Mode switches, on a stream of their own (the other sequences of a seed stay as they were).
+  if (r.mode_every_max_s > 0.0) {
+    std::mt19937 mode_rng(r.seed + kSeedMix * run_seed + kModeSeedOffset);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const auto every = [&] {
+      return r.mode_every_min_s + (r.mode_every_max_s - r.mode_every_min_s) * u(mode_rng);
+    };
+    int mode = -1;
+    for (double t = event.at_s + every(); t < end_s; t += every()) {
+      mode = (mode + 1 + std::uniform_int_distribution<int>(0, 1)(mode_rng)) % 3;  // another one
+      TimelineEvent switch_to;
+      switch_to.kind = TimelineEvent::Kind::Mode;
+      switch_to.at_s = t;
+      switch_to.mode = static_cast<control::Mode>(mode);
+      out.push_back(switch_to);
+      if (switch_to.mode == control::Mode::LocoManipulation) {
+        TimelineEvent target;
+        target.kind = TimelineEvent::Kind::ArmTarget;
+        target.at_s = t;
+        target.arm_target =
+            static_cast<control::ArmTarget>(std::uniform_int_distribution<int>(0, 2)(mode_rng));
+        out.push_back(target);
+      }
+    }
   }
 
   const bool hand = r.push_force_N > 0.0, trunk = r.push_trunk_force_N > 0.0;

@@ -217,7 +217,7 @@ TimelineEvent readEvent(const YamlReader& in, const YAML::Node& node, const std:
     in.requireMap(r, f,
                   {"seed", "max_linear_m_s", "max_angular_rad_s", "hold_s", "push_force_N",
                    "push_trunk_force_N", "push_s", "push_every_s", "base_vx_m_s", "base_vy_max_m_s",
-                   "base_yaw_rate_max_rad_s"});
+                   "base_yaw_rate_max_rad_s", "mode_every_s"});
     if (!node["for_s"]) in.fail(node, field + ".for_s", "the interval's length in s", "nothing");
     RandomTeleop& out = e.random;
     if (r["seed"]) out.seed = static_cast<unsigned>(in.number(r["seed"], f + ".seed", 0, 1e9));
@@ -268,6 +268,7 @@ TimelineEvent readEvent(const YamlReader& in, const YAML::Node& node, const std:
                     kMaxAngularSpeed_rad_s);
     }
     range("push_every_s", 0.05, out.push_every_min_s, out.push_every_max_s);
+    range("mode_every_s", 0.5, out.mode_every_min_s, out.mode_every_max_s);
   }
   if (kinds != 1) {
     in.fail(node, field,

@@ -99,6 +99,18 @@ bool ModeSupervisor::baseAtHome() const {
          angle <= config_.home_angle_tol_rad;
 }
 
+Eigen::Matrix<double, 6, 1> ModeSupervisor::homingTwist() const {
+  const control::TrackingDiagnostics& t = *manipulation_.tracking();
+  Eigen::Matrix<double, 6, 1> twist;
+  twist.head<3>() = config_.homing_gain_1_s * (t.base_ref_pos_m - t.base_pos_m);
+  const Eigen::AngleAxisd error(t.base_ref_R * t.base_R.transpose());  // world frame
+  twist.tail<3>() = config_.homing_gain_1_s * error.angle() * error.axis();
+  const double v = twist.head<3>().norm(), w = twist.tail<3>().norm();
+  if (v > config_.homing_speed_m_s) twist.head<3>() *= config_.homing_speed_m_s / v;
+  if (w > config_.homing_rate_rad_s) twist.tail<3>() *= config_.homing_rate_rad_s / w;
+  return twist;
+}
+
 void ModeSupervisor::refuse(const char* why) {
   ++refused_;
   last_refusal_ = why;
@@ -157,7 +169,7 @@ void ModeSupervisor::compute(const control::RobotState& state, const control::Op
       }
       break;
   }
-  if (state_ == SupervisorState::Homing) op_.ee_twist.setZero();  // hold the hand
+  if (state_ == SupervisorState::Homing) op_.ee_twist = homingTwist();
   if (op_.mode == control::Mode::Stand) op_.base_velocity.setZero();
   if (inLoco()) {
     trot_.compute(state, op_, command);

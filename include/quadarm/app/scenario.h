@@ -36,6 +36,10 @@ struct RandomTeleop {
   double base_vx_min_m_s = 0.0, base_vx_max_m_s = 0.0;
   double base_vy_max_m_s = 0.0;
   double base_yaw_rate_max_rad_s = 0.0;
+  // Mode switches (issue 10): every [min, max] s a mode other than the last (stand, manipulation,
+  // loco-manipulation), and with each loco-manipulation an arm target (joints, world, heading).
+  // 0: none.
+  double mode_every_min_s = 0.0, mode_every_max_s = 0.0;
 };
 
 struct TimelineEvent {

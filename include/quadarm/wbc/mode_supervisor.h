@@ -9,9 +9,11 @@
 //   Loco --(mode manipulation)--> Loco, stopping --(all four feet down, the gait standing)-->
 //       (for stand_before_manipulation_s) Manipulation.
 //
-// Homing holds the hand (the operator's twist is not passed on) while the manipulation stack's
-// base task brings the trunk back to the pose manipulation began at; a loco request from a base
-// the hand has pulled away is not taken on a tilted or shifted trunk. Mode stand is the trotting
+// Homing replaces the operator's twist by one that carries the hand along with the base's way
+// home (homing_gain_1_s times the base's pose error, at most homing_speed_m_s): the
+// manipulation stack's base task brings the trunk back to the pose manipulation began at, and
+// a hand the torso had adapted to does not hold it away. A loco request is not taken on a
+// tilted or shifted trunk. Mode stand is the trotting
 // stack standing (its base velocity forced to zero). Each switch resets the controller it starts,
 // so its references are re-anchored at the measured state. A mode event that cannot be taken
 // (one that arrives while homing toward another, a homing that times out) is counted in
@@ -28,6 +30,9 @@ struct SupervisorConfig {
   double home_position_tol_m = 0.02;
   double home_angle_tol_rad = 3.0 * M_PI / 180.0;
   double homing_timeout_s = 3.0;
+  double homing_gain_1_s = 1.0;
+  double homing_speed_m_s = 0.08;   // the hand's, linear
+  double homing_rate_rad_s = 0.25;  // and angular
   // Loco -> manipulation: the gait standing for this long first (s). The first tick of the
   // manipulation stack finds its own force distribution; just after the last touchdown the
   // trot's was still the diagonal's, and the switch stepped a calf's torque by 23 % of its limit.
@@ -69,6 +74,8 @@ class ModeSupervisor final : public control::Controller, public HqpController {
   // inactive ones with slack 0), so logs and metrics keep one set of columns through switches.
   void updateTracking();
   void refuse(const char* why);
+  // The hand's twist while homing: along with the base toward the base's reference pose.
+  Eigen::Matrix<double, 6, 1> homingTwist() const;
   void sumCounters();
 
   SupervisorConfig config_;
