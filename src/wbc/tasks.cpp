@@ -169,8 +169,8 @@ SelfCollisionParams armSelfCollisionParams(const model::RobotModel& model) {
   const int trunk_geom = mj_name2id(&m, mjOBJ_GEOM, "trunk");
   if (trunk_geom < 0) throw model::ModelError(model.path() + ": geom 'trunk' not found");
   p.trunk_half_extent_m = Eigen::Vector3d(m.geom_size + 3 * trunk_geom);
-  const char* bodies[kSelfCollisionRows] = {"arm_link3", "arm_link5"};
-  const double radii_m[kSelfCollisionRows] = {0.04, 0.033};  // housing, wrist capsule
+  const char* bodies[kSelfCollisionRows] = {"arm_link3", "arm_link5", "arm_hand"};
+  const double radii_m[kSelfCollisionRows] = {0.04, 0.033, 0.045};  // housing, wrist, palm
   for (int i = 0; i < kSelfCollisionRows; ++i) {
     p.points[i].body = mj_name2id(&m, mjOBJ_BODY, bodies[i]);
     if (p.points[i].body < 0)

@@ -77,7 +77,7 @@ struct JointLimitParams {
 // on their acceleration along the direction away from the box's closest point (base frame).
 // A point further than `activation_m` from the box has a zero row. The hand itself is kept away by
 // the reference governor's keep-out boxes. 2 rows (m/s^2).
-inline constexpr int kSelfCollisionRows = 2;
+inline constexpr int kSelfCollisionRows = 3;
 struct ArmPointGuard {
   int body = -1;           // the arm body whose origin is guarded
   double radius_m = 0.04;  // of the link around it
@@ -89,7 +89,11 @@ struct SelfCollisionParams {
   Eigen::Vector3d trunk_half_extent_m{0.3235, 0.075, 0.056};  // the trunk box, base frame
   std::array<ArmPointGuard, kSelfCollisionRows> points{};
 };
-// The elbow (arm_link3 housing) and wrist (arm_link5) guards, and the trunk box, from the model.
+// The elbow (arm_link3 housing), wrist (arm_link5) and hand (arm_hand, where link 6 meets the
+// palm) guards, and the trunk box, from the model. The hand's: trotting with a hand target held
+// low in front of the trunk, the trunk's sway brought the palm and link 6 onto it
+// (locomanip_soak seed 4, 1100 ticks), past the governor's keep-out, which guards the hand's
+// end-effector point only.
 SelfCollisionParams armSelfCollisionParams(const model::RobotModel& model);
 void updateSelfCollisionTask(const model::RobotDynamics& dyn, const model::VectorV& v,
                              const SelfCollisionParams& params, qp::Task& task);
