@@ -37,7 +37,9 @@ TEST(RandomTeleopTest, ModeSwitchesComeEveryFewSecondsNeverRepeatAndCarryAnArmTa
     const double gap_s = modes[i]->at_s - (i == 0 ? 1.0 : modes[i - 1]->at_s);
     EXPECT_GE(gap_s, 3.0 - 1e-9);
     EXPECT_LE(gap_s, 12.0 + 1e-9);
-    if (i > 0) EXPECT_NE(modes[i]->mode, modes[i - 1]->mode);
+    if (i > 0) {
+      EXPECT_NE(modes[i]->mode, modes[i - 1]->mode);
+    }
     if (modes[i]->mode != control::Mode::LocoManipulation) continue;
     ++loco;
     const bool has_target = std::any_of(events.begin(), events.end(), [&](const TimelineEvent& e) {
