@@ -172,7 +172,7 @@ TEST(CliTest, DumpHqpWritesReplayableProblemFiles) {
   EXPECT_EQ(problem.levels[0].A.rows(), 6 + 12);   // dynamics, swing-force pins
   EXPECT_EQ(problem.levels[0].D.rows(), 24 + 36);  // friction, torque limits
   EXPECT_EQ(problem.levels[1].A.rows(), 12);       // no contact motion
-  EXPECT_EQ(problem.levels[2].D.rows(), 36 + 2);   // joint limits, self-collision
+  EXPECT_EQ(problem.levels[2].D.rows(), 36 + 3);   // joint limits, self-collision (3 guards)
 }
 
 TEST(CliTest, DumpHqpNeedsAnHqpController) {
