@@ -6,6 +6,8 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
 
+#include "quadarm/wbc/yaw.h"
+
 #include "quadarm/wbc/var_layout.h"
 
 namespace quadarm::wbc {
@@ -16,20 +18,12 @@ using L = VarLayout;
 
 namespace {
 
-double yawOf(const Eigen::Matrix3d& R) {
-  return std::atan2(R(1, 0), R(0, 0));
-}
-
 // The horizontal offset of p from the base, in the base's heading frame.
 Eigen::Vector3d headingOffset(const model::RobotDynamics& dyn, const Eigen::Vector3d& p) {
   const double yaw = yawOf(dyn.base_R);
   const double c = std::cos(yaw), s = std::sin(yaw);
   const Eigen::Vector3d d = p - dyn.base_pos_m;
   return Eigen::Vector3d(c * d.x() + s * d.y(), -s * d.x() + c * d.y(), 0.0);
-}
-
-Eigen::Matrix3d yawMatrix(double yaw_rad) {
-  return Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
 }
 
 // The largest s in [0, 1] with s * rate <= cap, for a cap >= 0 (a rate <= 0 is not limited).

@@ -5,6 +5,8 @@
 
 #include <Eigen/Geometry>
 
+#include "quadarm/wbc/yaw.h"
+
 namespace quadarm::wbc {
 
 using control::kFirstArmJoint;
@@ -17,14 +19,6 @@ constexpr int kLevelSafeSet = 0;
 constexpr int kLevelSwingArm = 1;
 constexpr int kLevelOrientation = 2;
 constexpr int kLevelMomentum = 3;
-
-double yawOf(const Eigen::Matrix3d& R) {
-  return std::atan2(R(1, 0), R(0, 0));
-}
-
-Eigen::Matrix3d yawMatrix(double yaw_rad) {
-  return Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-}
 
 // The base's yaw rate (world z of its angular velocity); qvel[3:6] is in the base frame.
 double baseYawRate_rad_s(const model::RobotDynamics& dyn) {
