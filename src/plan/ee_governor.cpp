@@ -110,11 +110,18 @@ void EeGovernor::applyPositionBounds(const EeGovernorInput& in, Eigen::Vector3d&
   if (e > 1e-9) capToward(ahead / e, limits_.max_tracking_error_m - e, a, v);
 }
 
-void EeGovernor::applyOrientationBound(Eigen::Vector3d& w) {
+void EeGovernor::applyOrientationBound(const EeGovernorInput& in, Eigen::Vector3d& w) {
+  // Both rotations are world-frame (R = exp(w dt) R), so their axes are world axes like w.
   const Eigen::AngleAxisd from_start(R_ * R_start_.transpose());
-  if (from_start.angle() < 1e-9) return;
-  capToward(from_start.axis(), limits_.max_rotation_rad - from_start.angle(),
-            limits_.alpha_max_rad_s2, w);
+  if (from_start.angle() > 1e-9) {
+    capToward(from_start.axis(), limits_.max_rotation_rad - from_start.angle(),
+              limits_.alpha_max_rad_s2, w);
+  }
+  const Eigen::AngleAxisd ahead(R_ * in.ee_R.transpose());
+  if (ahead.angle() > 1e-9) {
+    capToward(ahead.axis(), limits_.max_tracking_error_rad - ahead.angle(),
+              limits_.alpha_max_rad_s2, w);
+  }
 }
 
 void EeGovernor::update(const EeGovernorInput& in, double dt_s) {
@@ -135,7 +142,7 @@ void EeGovernor::update(const EeGovernorInput& in, double dt_s) {
     stepToward(target.head<3>(), limits_.acc_max_m_s2 * dt_s, vel_);
     stepToward(target.tail<3>(), limits_.alpha_max_rad_s2 * dt_s, omega_);
     applyPositionBounds(in, vel_);
-    applyOrientationBound(omega_);
+    applyOrientationBound(in, omega_);
     pos_ += vel_ * dt_s;
     const double angle = omega_.norm() * dt_s;
     if (angle > 0.0) R_ = (Eigen::AngleAxisd(angle, omega_.normalized()) * R_).eval();

@@ -146,6 +146,7 @@ void ArmTarget::fillGovernorInput(const model::RobotDynamics& dyn,
   governor_in_.base_pos_m = Rt * (dyn.base_pos_m - origin_m);
   governor_in_.base_R = Rt * dyn.base_R;
   governor_in_.ee_pos_m = Rt * (dyn.ee_pos_m - origin_m);
+  governor_in_.ee_R = Rt * dyn.ee_R;
   governor_in_.frozen = frozen;
 }
 

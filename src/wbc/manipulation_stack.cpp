@@ -89,6 +89,7 @@ void ManipulationStack::updateLevels(const TickContext& tick, std::span<qp::Task
   governor_in_.base_pos_m = dyn.base_pos_m;
   governor_in_.base_R = dyn.base_R;
   governor_in_.ee_pos_m = dyn.ee_pos_m;
+  governor_in_.ee_R = dyn.ee_R;
   governor_in_.frozen = tick.in_fallback;
   governor_.update(governor_in_, tick.dt_s);
 

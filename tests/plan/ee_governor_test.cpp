@@ -35,6 +35,7 @@ struct Fixture {
     for (int k = 0; k < n; ++k) {
       gov.update(in, kDt);
       in.ee_pos_m = gov.pos_m();
+      in.ee_R = gov.R();
     }
   }
 };
@@ -122,6 +123,27 @@ TEST(EeGovernorTest, KeepsTheHandOutOfTheTrunkAndCloseToTheMeasuredHand) {
   for (int k = 0; k < 1500; ++k) g.gov.update(g.in, kDt);  // measured hand stays at the start
   EXPECT_LE((g.gov.pos_m() - g.start).norm(), g.limits.max_tracking_error_m + 1e-9);
   EXPECT_GT((g.gov.pos_m() - g.start).norm(), 0.9 * g.limits.max_tracking_error_m);
+}
+
+TEST(EeGovernorTest, ItDoesNotTurnFurtherAheadOfAHandThatCannotTurn) {
+  // The measured hand is stuck 0.3 rad into the turn (a stretched arm at its singular band):
+  // the reference catches up with it and then goes at most max_tracking_error_rad further, while
+  // the operator keeps turning, and it keeps following a hand that does turn.
+  Fixture f;
+  f.in.twist_cmd << 0.0, 0.0, 0.0, 0.0, 0.0, 0.4;  // yaw at 0.4 rad/s
+  const Eigen::Matrix3d stuck(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()));
+  double ahead_max = 0.0;
+  for (int k = 0; k < 3000; ++k) {  // 6 s: 2.4 rad asked
+    f.gov.update(f.in, kDt);
+    ahead_max = std::max(ahead_max, Eigen::AngleAxisd(f.gov.R() * f.in.ee_R.transpose()).angle());
+    const double turned = Eigen::AngleAxisd(f.gov.R()).angle();
+    f.in.ee_R = turned < 0.3 ? f.gov.R() : stuck;  // follows up to 0.3 rad, then stops
+  }
+  const double turned = Eigen::AngleAxisd(f.gov.R()).angle();
+  EXPECT_LE(ahead_max, f.limits.max_tracking_error_rad + 1e-9);
+  EXPECT_GT(turned, 0.3 + 0.9 * f.limits.max_tracking_error_rad);
+  EXPECT_NEAR(f.gov.omega_rad_s().norm(), 0.0, 1e-9);  // stopped, not creeping
+  EXPECT_GT(f.gov.refusedSinceCommand_rad(), 1.5);     // and says what it refused
 }
 
 TEST(EeGovernorTest, FrozenItHoldsStillAndAllocatesNothing) {

@@ -16,7 +16,11 @@
 //      base frame. Each boundary caps the velocity toward it at sqrt(2 a d) (d: distance left), so
 //      the reference brakes within its acceleration limit and stops on the boundary;
 //   4. it never runs away: the component of the velocity that would increase the tracking error
-//      beyond max_tracking_error_m is removed the same way;
+//      beyond max_tracking_error_m is removed the same way, and so is the component of the angular
+//      velocity that would turn the reference further than max_tracking_error_rad from the measured
+//      hand's orientation (a hand that cannot turn any further stops the reference's rotation,
+//      instead of leaving the end-effector task an orientation error that grows until the torso
+//      tips to reduce it);
 //   5. frozen: while the whole-body controller is in its fallback the reference does not move.
 // What was refused is reported: the integral of |v_cmd - v_ref| since the operator's command last
 // changed (linear in m, angular in rad). Nothing accumulates beyond that: when the operator lets go
@@ -44,8 +48,9 @@ struct EeGovernorLimits {
   double speed_margin = 0.8;      // fraction of each joint's speed limit the reference uses
   double torso_speed_m_s = 0.10;  // the torso's share: its "speed limit" per axis
   double torso_rate_rad_s = 0.15;
-  double max_tracking_error_m = 0.03;  // the reference does not run further ahead than this
-  double hand_radius_m = 0.06;         // the hand's size around the EE point, for the keep-outs
+  double max_tracking_error_m = 0.03;    // the reference does not run further ahead than this
+  double max_tracking_error_rad = 0.10;  // nor turn further ahead of the measured orientation
+  double hand_radius_m = 0.06;           // the hand's size around the EE point, for the keep-outs
   // Trunk and legs (trunk box 0.647 x 0.150 x 0.112 m, legs to 0.45 m below, feet at y +-0.14 m),
   // and the arm's base column; base frame (m).
   std::array<KeepOutBox, 2> keep_out{KeepOutBox{{-0.40, -0.20, -0.55}, {0.40, 0.20, 0.06}},
@@ -61,6 +66,7 @@ struct EeGovernorInput {
   Eigen::Vector3d base_pos_m = Eigen::Vector3d::Zero();  // measured
   Eigen::Matrix3d base_R = Eigen::Matrix3d::Identity();
   Eigen::Vector3d ee_pos_m = Eigen::Vector3d::Zero();  // measured
+  Eigen::Matrix3d ee_R = Eigen::Matrix3d::Identity();  // measured
   bool frozen = false;                                 // the controller is in its fallback
 };
 
@@ -93,7 +99,7 @@ class EeGovernor {
   // Caps the component of v along the outward unit normal n so that it can stop within distance.
   void capToward(const Eigen::Vector3d& n, double distance, double acc_max, Eigen::Vector3d& v);
   void applyPositionBounds(const EeGovernorInput& in, Eigen::Vector3d& v);
-  void applyOrientationBound(Eigen::Vector3d& w);
+  void applyOrientationBound(const EeGovernorInput& in, Eigen::Vector3d& w);
 
   EeGovernorLimits limits_;
   Eigen::Vector3d start_ = Eigen::Vector3d::Zero();
