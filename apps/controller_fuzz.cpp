@@ -54,6 +54,14 @@ quadarm::control::RobotState randomState(const quadarm::model::RobotModel& robot
     s.v[6 + j] = 3.0 * lim.qd_max_rad_s * unit(rng);
   }
   for (int i = 0; i < 6; ++i) s.v[i] = 2.0 * unit(rng);
+  // Foot contact sensors on half the ticks: any reading, the switch disagreeing with it, and a
+  // non-finite force now and then.
+  s.contact_sensed = zero_one(rng) < 0.5;
+  for (int f = 0; f < quadarm::control::kNumFeet; ++f) {
+    s.foot_force_N[f] = zero_one(rng) < 0.01 ? std::numeric_limits<double>::quiet_NaN()
+                                             : 225.0 * unit(rng) + 175.0;  // -50..400 N
+    s.foot_contact[f] = zero_one(rng) < 0.5;
+  }
   if (zero_one(rng) < 0.01) {
     const double bad = zero_one(rng) < 0.5 ? std::numeric_limits<double>::quiet_NaN()
                                            : std::numeric_limits<double>::infinity();

@@ -54,6 +54,7 @@ Simulation::Simulation(const std::string& scene_path, const SimConfig& config)
     foot_geoms_[f] = mj_name2id(model_.get(), mjOBJ_GEOM, name.c_str());
     if (foot_geoms_[f] < 0) throw model::ModelError(scene_path + ": geom '" + name + "' not found");
   }
+  contact_sensor_ = std::make_unique<FootContactSensor>(config.contact_sensor, foot_geoms_);
   enableArmSelfCollision();
   if (!config.payload_body.empty()) {
     const int body = mj_name2id(model_.get(), mjOBJ_BODY, config.payload_body.c_str());
@@ -144,6 +145,7 @@ void Simulation::reset(const Eigen::Matrix<double, control::kNq, 1>& q0,
   mju_copy(data_->qpos, q0.data(), control::kNq);
   mju_copy(data_->qvel, v0.data(), control::kNv);
   mj_forward(model_.get(), data_.get());
+  contact_sensor_->reset(*model_, *data_);
   counters_ = SimCounters{};
 }
 
@@ -159,6 +161,7 @@ control::RobotState Simulation::state() const {
   s.t_s = data_->time;
   for (int i = 0; i < control::kNq; ++i) s.q[i] = data_->qpos[i];
   for (int i = 0; i < control::kNv; ++i) s.v[i] = data_->qvel[i];
+  contact_sensor_->fill(s);
   return s;
 }
 
@@ -228,6 +231,7 @@ bool Simulation::stepControlPeriod(const control::JointCommand& command) {
     checkFall();
     self_collision = self_collision || selfCollisionNow();
   }
+  contact_sensor_->sample(*model_, *data_);
   ++counters_.control_ticks;
   if (self_collision) ++counters_.self_collision_ticks;
   if (clipped) ++counters_.torque_clipped_ticks;

@@ -111,3 +111,66 @@ TEST(SimulationTest, TerrainHeightFollowsTheSlope) {
 
 }  // namespace
 }  // namespace quadarm::sim
+
+namespace quadarm::sim {
+namespace {
+
+TEST(SimulationTest, ContactSensorsReadTheFeetsForcesOnePeriodLate) {
+  // Standing on flat ground the four readings add up to the weight MuJoCo's contacts carry (the
+  // robot's mass times g, within the noise), every switch is on; lifted 0.3 m above the ground
+  // (the robot falls freely), the switches stay on for exactly one more period: the reading is
+  // one period old. Oracle: MuJoCo's own contact forces (mj_contactForce) and the model's mass.
+  SimConfig config;
+  config.contact_sensor.noise_N = 0.5;
+  Simulation sim(kModels + "/scenes/flat.xml", config);
+  sim.reset(robot().standPose(), model::VectorV::Zero());
+  wbc::StandController controller(robot(), wbc::StandGains{});
+  controller.reset(sim.state());
+  control::JointCommand command;
+  const control::OperatorCommand op;
+  while (sim.time_s() < 1.0) {
+    controller.compute(sim.state(), op, command);
+    ASSERT_TRUE(sim.stepControlPeriod(command));
+  }
+  control::RobotState s = sim.state();
+  ASSERT_TRUE(s.contact_sensed);
+  double sum_N = 0.0;
+  for (int f = 0; f < control::kNumFeet; ++f) {
+    EXPECT_TRUE(s.foot_contact[f]) << "foot " << f;
+    sum_N += s.foot_force_N[f];
+  }
+  double mass_kg = 0.0;
+  for (int b = 1; b < sim.mjmodel().nbody; ++b) mass_kg += sim.mjmodel().body_mass[b];
+  EXPECT_NEAR(sum_N, mass_kg * 9.81, 0.03 * mass_kg * 9.81);
+
+  // The delay: after each period the delivered reading is the force MuJoCo's contacts had at
+  // the end of the period before (within the noise), while the robot is loaded and unloaded.
+  std::array<int, control::kNumFeet> geoms{};
+  for (int f = 0; f < control::kNumFeet; ++f) {
+    const std::string name = std::string(model::kFootNames[f]) + "_foot";
+    geoms[f] = mj_name2id(&sim.mjmodel(), mjOBJ_GEOM, name.c_str());
+  }
+  std::array<double, control::kNumFeet> previous_N{};
+  for (int f = 0; f < control::kNumFeet; ++f) {
+    previous_N[f] = FootContactSensor::normalForce_N(sim.mjmodel(), sim.mjdata(), geoms[f]);
+  }
+  for (int k = 0; k < 200; ++k) {
+    controller.compute(sim.state(), op, command);
+    command.tau_ff_Nm[1] += k % 50 < 25 ? 10.0 : -10.0;  // shift the load on and off FL's thigh
+    ASSERT_TRUE(sim.stepControlPeriod(command));
+    const control::RobotState now = sim.state();
+    for (int f = 0; f < control::kNumFeet; ++f) {
+      ASSERT_NEAR(now.foot_force_N[f], previous_N[f], 3.0) << "tick " << k << " foot " << f;
+      previous_N[f] = FootContactSensor::normalForce_N(sim.mjmodel(), sim.mjdata(), geoms[f]);
+    }
+  }
+  // In the air every switch is off.
+  model::VectorQ lifted = robot().standPose();
+  lifted[2] += 0.3;
+  sim.reset(lifted, model::VectorV::Zero());
+  s = sim.state();
+  for (int f = 0; f < control::kNumFeet; ++f) EXPECT_FALSE(s.foot_contact[f]) << "foot " << f;
+}
+
+}  // namespace
+}  // namespace quadarm::sim

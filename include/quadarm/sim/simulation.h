@@ -3,6 +3,7 @@
 // of the JointCommand in between, and the joint PD of the command applied at the physics rate as a
 // motor driver would. Torques beyond the motor limits are clipped and counted.
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "quadarm/control/joint_command.h"
 #include "quadarm/control/robot_state.h"
 #include "quadarm/model/mujoco_handles.h"
+#include "quadarm/sim/foot_contact_sensor.h"
 
 namespace quadarm::sim {
 
@@ -24,6 +26,7 @@ struct SimConfig {
   // that body's centre of mass (the controller's model is untouched). Empty body: none.
   std::string payload_body;
   double payload_mass_kg = 0.0;
+  FootContactSensorParams contact_sensor;  // what state() reports of the feet's contacts
 };
 
 // A force on a body's centre of mass, in the world frame, over [start_s, start_s + duration_s).
@@ -58,6 +61,7 @@ class Simulation {
 
   void addPush(const Push& push);  // throws std::invalid_argument for an unknown body
 
+  // The measured state, with the foot contact sensors' reading (one control period old).
   control::RobotState state() const;
   // Advances one control period holding `command`. Returns false once the robot has fallen.
   bool stepControlPeriod(const control::JointCommand& command);
@@ -97,6 +101,7 @@ class Simulation {
   std::vector<char> guarded_body_;  // bodies whose touching the terrain is a fall (trunk, arm)
   std::vector<char> arm_body_;      // bodies of the arm (names arm_*)
   std::array<int, control::kNumFeet> foot_geoms_{};
+  std::unique_ptr<FootContactSensor> contact_sensor_;  // made once the feet's geoms are known
   std::vector<Push> pushes_;
   std::vector<int> push_bodies_;
   control::JointCommand::JointVector applied_tau_ = control::JointCommand::JointVector::Zero();
