@@ -1,0 +1,64 @@
+#pragma once
+// The ground under a blind robot, from where its feet have touched down (issue 11): a plane
+//   z = a + b x + c y   (world, m)
+// fitted by least squares through the most recent footholds (the feet's measured positions at
+// touchdown), started from the four stance feet. It gives
+//   - the ground height under any point, for the CoM's height reference and the swing feet's
+//     landing height;
+//   - the ground's gradient, for the trunk's pitch and roll references;
+//   - its normal, for the friction pyramids, but only while the plane fits every foothold within
+//     fit_tolerance_m (planar()): a plane through the treads of a staircase tilts about 18 deg
+//     while every tread is flat, so there the contact normal stays vertical.
+// The heights are those of the feet's reference points (the same point dyn.foot_pos_m gives), so
+// a foot's landing height needs no radius correction. Fixed-size storage: nothing allocates after
+// construction.
+#include <array>
+
+#include <Eigen/Core>
+
+namespace quadarm::plan {
+
+struct TerrainParams {
+  int footholds = 8;              // fitted over the last this many touchdowns (2 of each foot)
+  double fit_tolerance_m = 0.02;  // planar() while every foothold is within this of the plane
+  double slope_max_rad = 0.5;     // the gradient is clamped to this inclination (about 29 deg)
+};
+
+class TerrainEstimate {
+ public:
+  static constexpr int kMaxFootholds = 16;
+  static constexpr int kNumFeet = 4;
+
+  // Throws std::invalid_argument for footholds outside [3, kMaxFootholds] or a negative
+  // tolerance or slope.
+  explicit TerrainEstimate(const TerrainParams& params = {});
+
+  // Forgets every foothold and starts from the feet where they stand.
+  void reset(const std::array<Eigen::Vector3d, kNumFeet>& feet_m);
+  // A touchdown at p (world, m): the oldest foothold beyond `footholds` is dropped, and the plane
+  // is refitted. Non-finite points are ignored.
+  void addFoothold(const Eigen::Vector3d& p_m);
+
+  double heightAt(const Eigen::Vector2d& xy_m) const { return a_ + gradient_.dot(xy_m); }
+  // (dz/dx, dz/dy) of the plane.
+  const Eigen::Vector2d& gradient() const { return gradient_; }
+  // The plane's unit normal, pointing up.
+  Eigen::Vector3d normal() const;
+  // The largest distance (vertical, m) of a fitted foothold from the plane.
+  double maxResidual_m() const { return max_residual_m_; }
+  bool planar() const { return max_residual_m_ <= params_.fit_tolerance_m; }
+  int count() const { return count_; }
+
+ private:
+  void refit();
+
+  TerrainParams params_;
+  std::array<Eigen::Vector3d, kMaxFootholds> points_{};
+  int count_ = 0;
+  int next_ = 0;  // ring buffer: where the next foothold goes
+  double a_ = 0.0;
+  Eigen::Vector2d gradient_ = Eigen::Vector2d::Zero();
+  double max_residual_m_ = 0.0;
+};
+
+}  // namespace quadarm::plan
