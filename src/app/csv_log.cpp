@@ -82,7 +82,7 @@ void CsvLog::writeHeader() {
   }
   if (loco_) {
     out << ",gait_mode";
-    for (const char* kind : {"stance", "scheduled_touchdown", "contact"}) {
+    for (const char* kind : {"stance", "scheduled_touchdown", "contact", "touchdown_event"}) {
       for (int f = 0; f < control::kNumFeet; ++f) out << ',' << kind << '_' << model::kFootNames[f];
     }
     out << ",base_cmd_vx_m_s,base_cmd_vy_m_s,base_cmd_wz_rad_s"
@@ -153,6 +153,7 @@ void CsvLog::write(const control::RobotState& state, const control::JointCommand
            {&tracking->stance, &tracking->scheduled_touchdown, &loco.foot_contact}) {
         for (bool flag : *flags) out << ',' << flag;
       }
+      for (int event : tracking->touchdown_event) out << ',' << event;
       for (int i = 0; i < 3; ++i) out << ',' << tracking->base_vel_cmd[i];
       for (int i = 0; i < 3; ++i) out << ',' << loco.vel_avg[i];
       out << ',' << loco.steady << ',' << tracking->yaw_ref_rad;

@@ -70,6 +70,7 @@ LocoTickInput locoTickInput(const sim::Simulation& sim, const control::RobotStat
   in.t_s = state.t_s;
   in.base_xy_m = state.q.head<2>();
   in.base_vel_xy_m_s = state.v.head<2>();  // free joint: linear velocity in the world frame
+  in.base_z_m = state.q[2];
   const Eigen::Quaterniond quat(state.q[3], state.q[4], state.q[5], state.q[6]);
   const Eigen::Matrix3d R = quat.normalized().toRotationMatrix();
   in.base_yaw_rad = std::atan2(R(1, 0), R(0, 0));
@@ -82,6 +83,7 @@ LocoTickInput locoTickInput(const sim::Simulation& sim, const control::RobotStat
                   std::strcmp(tracking->gait_mode, plan::toString(plan::GaitMode::Trotting)) == 0;
     in.stance = tracking->stance;
     in.scheduled_touchdown = tracking->scheduled_touchdown;
+    in.touchdown_event = tracking->touchdown_event;
     in.standing = tracking->gait_mode != nullptr &&
                   std::strcmp(tracking->gait_mode, plan::toString(plan::GaitMode::Standing)) == 0;
     in.hand_target = followsHandTarget(tracking->arm_target);
@@ -115,6 +117,13 @@ const LocoTick& LocoMetrics::update(const LocoTickInput& in) {
 
   if (!first_) travel_m_ += (in.base_xy_m - base_xy_prev_m_).norm();
   base_xy_prev_m_ = in.base_xy_m;
+  if (first_) base_start_m_ = Eigen::Vector3d(in.base_xy_m.x(), in.base_xy_m.y(), in.base_z_m);
+  progress_x_m_ = std::max(progress_x_m_, in.base_xy_m.x() - base_start_m_.x());
+  climb_z_m_ = std::max(climb_z_m_, in.base_z_m - base_start_m_.z());
+  for (int event : in.touchdown_event) {
+    sensed_early_touchdowns_ += event == 1;
+    extended_swings_ += event == 2;
+  }
 
   // The base's velocity in the heading frame (rotated by -yaw), averaged over the last period.
   const double c = std::cos(in.base_yaw_rad), s = std::sin(in.base_yaw_rad);
@@ -229,6 +238,10 @@ void LocoMetrics::resolve(const PendingTouchdown& p, TouchdownStats& stats) cons
 void LocoMetrics::write(Metrics& m) const {
   if (!loco_seen_) return;
   m["base_travel_m"] = travel_m_;
+  m["progress_x_m"] = progress_x_m_;
+  m["climb_z_m"] = climb_z_m_;
+  m["sensed_early_touchdowns"] = sensed_early_touchdowns_;
+  m["extended_swings"] = extended_swings_;
   if (steady_ticks_ > 0) {
     m["vel_track_err_mean_m_s"] = vel_err_sum_ / steady_ticks_;
     m["vel_track_err_max_m_s"] = vel_err_max_;

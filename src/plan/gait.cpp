@@ -100,7 +100,7 @@ int Gait::ticksUntil(int from_tick, int to_tick) const {
   return positiveModulo(to_tick - from_tick, schedule_.periodTicks());
 }
 
-void Gait::update(bool walk_requested) {
+void Gait::update(bool walk_requested, bool hold) {
   const int ramp = schedule_.params().contact_ramp_ticks;
   const int period = schedule_.periodTicks();
   const int stance = schedule_.stanceTicks();
@@ -119,11 +119,11 @@ void Gait::update(bool walk_requested) {
       break;
     case GaitMode::Trotting:
       if (!walk_requested) mode_ = GaitMode::Stopping;
-      clock_tick_ = (clock_tick_ + 1) % period;
+      if (!hold) clock_tick_ = (clock_tick_ + 1) % period;
       break;
     case GaitMode::Stopping:
       if (walk_requested) mode_ = GaitMode::Trotting;
-      clock_tick_ = (clock_tick_ + 1) % period;
+      if (!hold) clock_tick_ = (clock_tick_ + 1) % period;
       break;
   }
 

@@ -49,6 +49,8 @@ void ManipulationStack::reset(const model::RobotDynamics& dyn, const model::Vect
   base_ref_ = PoseReference{};
   base_ref_.pos_m = dyn.base_pos_m;
   base_ref_.R = dyn.base_R;
+  safe_set_ = config_.safe_set;
+  safe_set_.yaw_center_rad = std::atan2(dyn.base_R(1, 0), dyn.base_R(0, 0));
   ee_integral_.setZero();
   ee_integral_acc_.setZero();
   ee_ref_ = PoseReference{};
@@ -60,7 +62,8 @@ void ManipulationStack::reset(const model::RobotDynamics& dyn, const model::Vect
   base_R_ = dyn.base_R;
 }
 
-void ManipulationStack::updateContacts(const model::RobotDynamics&, const control::OperatorCommand&,
+void ManipulationStack::updateContacts(const model::RobotDynamics&, const control::RobotState&,
+                                       const control::OperatorCommand&, const VectorY*,
                                        Contacts& contacts) {
   contacts = Contacts{};  // four feet on flat ground
 }
@@ -99,7 +102,7 @@ void ManipulationStack::updateLevels(const TickContext& tick, std::span<qp::Task
   ee_ref_.omega_rad_s = governor_.omega_rad_s();
   updateIntegral(dyn, tick.in_fallback, tick.dt_s);
 
-  updateBaseSafeSetTask(dyn, tick.v, tick.contacts, config_.safe_set, levels[kLevelSafeSet]);
+  updateBaseSafeSetTask(dyn, tick.v, tick.contacts, safe_set_, levels[kLevelSafeSet]);
   updateEndEffectorTask(dyn, tick.v, ee_ref_, config_.ee_gains, ee_integral_acc_,
                         levels[kLevelEndEffector]);
   updateBasePoseTask(dyn, tick.v, base_ref_, config_.base_gains, levels[kLevelBase]);

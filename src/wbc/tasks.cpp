@@ -65,16 +65,22 @@ void updateFrictionTask(const Contacts& contacts, const FrictionParams& params, 
   task.D.setZero();
   task.f.setZero();
   const double scale = 1.0 / params.f_max_N;  // rows in fractions of the full normal force
-  const double slope = inscribedPyramidSlope(params.mu);
   for (int f = 0; f < kNumFeet; ++f) {
     if (!contacts.stance[f]) continue;  // swing: zero rows; the force is pinned by equalities
+    const double slope =
+        inscribedPyramidSlope(params.mu * std::clamp(contacts.mu_scale[f], 1e-3, 1.0));
     const int row = kFrictionRowsPerFoot * f;
     const int col = L::forceStart(f);
     const Eigen::Vector3d n = contacts.normal[f].normalized();
-    // Tangents: any orthonormal pair perpendicular to n.
-    const Eigen::Vector3d helper =
-        std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-    const Eigen::Vector3d t1 = n.cross(helper).normalized();
+    // Tangents at 45 deg to the ground's uphill direction u (world x projected on the plane where
+    // the ground is level), so that the pyramid's corners, where it reaches the full mu, point up
+    // and down the slope and across it. Holding still on a slope of angle a needs tan(a)
+    // along it: 0.364 on 20 deg, more than the mu / sqrt(2) = 0.354 of a facet at friction 0.5.
+    Eigen::Vector3d u = Eigen::Vector3d::UnitZ() - n.z() * n;  // uphill, |u| = sin(a)
+    if (u.norm() < 1e-6) u = Eigen::Vector3d::UnitX() - n.x() * n;
+    if (u.norm() < 1e-6) u = Eigen::Vector3d::UnitY() - n.y() * n;
+    u.normalize();
+    const Eigen::Vector3d t1 = (u + n.cross(u)).normalized();
     const Eigen::Vector3d t2 = n.cross(t1);
     task.D.block<1, 3>(row + 0, col) = -scale * n.transpose();  // -n.f <= -f_min
     task.D.block<1, 3>(row + 1, col) = scale * (t1 - slope * n).transpose();
@@ -252,19 +258,43 @@ void updateBaseSafeSetTask(const model::RobotDynamics& dyn, const model::VectorV
   task.f[1] = -k * (params.height_min_m - z - zd * T);
 
   // Tilt about world x and y: the trunk's z axis z_b gives theta_x = asin(-z_b.y), theta_y =
-  // asin(z_b.x); their rates are the world angular velocity's x and y (small-tilt kinematics).
+  // asin(z_b.x). Their rates follow from dz_b/dt = w x z_b (w in the world frame):
+  //   dtheta_x/dt = (w_x z_b.z - w_z z_b.x) / cos(theta_x),
+  //   dtheta_y/dt = (w_y z_b.z - w_z z_b.y) / cos(theta_y),
+  // and their accelerations the same in wdot, neglecting the terms in w^2. The small-tilt
+  // version (the rates as w_x and w_y) missed the yaw term: a trunk tilted 0.35 rad and yawing
+  // at 0.9 rad/s looked to be tilting back at 0.3 rad/s while it tilted on (manip_soak seed 3
+  // passed its pitch limit with the level's slack at 0, and fell).
   const Eigen::Vector3d z_b = dyn.base_R.col(2);
   const Eigen::Vector3d w_world = dyn.base_R * v.segment<3>(3);
   const double theta[2] = {std::asin(std::clamp(-z_b.y(), -1.0, 1.0)),
                            std::asin(std::clamp(z_b.x(), -1.0, 1.0))};
+  const double center[2] = {params.tilt_center_x_rad, params.tilt_center_y_rad};
+  const Eigen::RowVector3d rate_row[2] = {
+      Eigen::RowVector3d(z_b.z(), 0.0, -z_b.x()) / std::max(0.1, std::cos(theta[0])),
+      Eigen::RowVector3d(0.0, z_b.z(), -z_b.y()) / std::max(0.1, std::cos(theta[1]))};
   for (int axis = 0; axis < 2; ++axis) {
-    // World angular acceleration about `axis` = (R^T e_axis) . wdot_base.
-    const Eigen::RowVector3d row = dyn.base_R.row(axis);
-    const double predicted = theta[axis] + w_world[axis] * T;
+    // The tilt's acceleration in the base-frame wdot of y (wdot_world = R wdot_base).
+    const Eigen::RowVector3d row = rate_row[axis] * dyn.base_R;
+    const double rate = rate_row[axis].dot(w_world);
+    const double predicted = theta[axis] - center[axis] + rate * T;
     task.D.block<1, 3>(2 + 2 * axis, 3) = row;
     task.f[2 + 2 * axis] = k * (params.tilt_max_rad - predicted);
     task.D.block<1, 3>(3 + 2 * axis, 3) = -row;
     task.f[3 + 2 * axis] = k * (params.tilt_max_rad + predicted);
+  }
+
+  // Yaw band: yaw = atan2(R10, R00), its rate and acceleration the world z of w and wdot (the
+  // tilts are bounded, and a tilted trunk's yaw rate differs from w_z by a fraction of them).
+  if (params.yaw_max_rad > 0.0) {
+    const double yaw = std::atan2(dyn.base_R(1, 0), dyn.base_R(0, 0));
+    const double off = std::remainder(yaw - params.yaw_center_rad, 2.0 * M_PI);
+    const double predicted = off + w_world.z() * T;
+    const Eigen::RowVector3d row = dyn.base_R.row(2);
+    task.D.block<1, 3>(10, 3) = row;
+    task.f[10] = k * (params.yaw_max_rad - predicted);
+    task.D.block<1, 3>(11, 3) = -row;
+    task.f[11] = k * (params.yaw_max_rad + predicted);
   }
 
   // CoM projection inside the support polygon of four stance feet, edges counter-clockwise

@@ -54,6 +54,8 @@ TrotStack::TrotStack(const model::RobotModel& model, const TrotConfig& config)
       mpc_(mpcParamsFor(model, config_)),
       swing_{plan::SwingTrajectory(config_.swing), plan::SwingTrajectory(config_.swing),
              plan::SwingTrajectory(config_.swing), plan::SwingTrajectory(config_.swing)},
+      terrain_(config_.terrain),
+      safe_set_(config_.safe_set),
       arm_(model, config_.arm) {
   arm_q_ref_ = Eigen::VectorXd::Zero(kNumArmJoints);
   arm_qd_ref_ = Eigen::VectorXd::Zero(kNumArmJoints);
@@ -71,8 +73,9 @@ std::vector<qp::Task> TrotStack::makeLevels() const {
 void TrotStack::reset(const model::RobotDynamics& dyn, const model::VectorQ& q) {
   t_s_ = 0.0;
   gait_.reset();
-  ground_z_m_ = 0.0;
-  for (int f = 0; f < kNumFeet; ++f) ground_z_m_ += dyn.foot_pos_m[f].z() / kNumFeet;
+  terrain_.reset(dyn.foot_pos_m);
+  ground_a_m_ = terrain_.heightAt(Eigen::Vector2d::Zero());
+  ground_gradient_ = terrain_.gradient();
   // The height is the MPC's, set at construction: a reset is also a mode switch, in a tick,
   // and from a state far from the stand pose (a fuzzed one) the measured height was negative.
   com_height_m_ = mpc_.params().com_height_m;
@@ -88,7 +91,7 @@ void TrotStack::reset(const model::RobotDynamics& dyn, const model::VectorQ& q) 
   com_ref_ = PointReference{};
   com_ref_.pos_m = dyn.com_pos_m;
   orientation_ref_ = PoseReference{};
-  orientation_ref_.R = yawMatrix(yaw);
+  orientation_ref_.R = terrainOrientation(yaw);
   for (int f = 0; f < kNumFeet; ++f) {
     foot_ref_[f] = PointReference{};
     foot_ref_[f].pos_m = dyn.foot_pos_m[f];
@@ -96,13 +99,17 @@ void TrotStack::reset(const model::RobotDynamics& dyn, const model::VectorQ& q) 
   }
   scheduled_touchdown_.fill(false);
   correction_.fill(SwingCorrections{});
+  touchdown_.fill(TouchdownState{});
+  touchdown_event_.fill(0);
+  early_touchdowns_ = late_touchdowns_ = 0;
   ticks_since_plan_ = 0;
   mid_step_replans_ = 0;
   arm_.reset(dyn, q);
   arm_q_ref_ = arm_.qRef_rad();
   arm_qd_ref_.setZero();
-  heading_ =
-      HeadingFrame{Eigen::Vector3d(dyn.base_pos_m.x(), dyn.base_pos_m.y(), ground_z_m_), yaw};
+  heading_ = HeadingFrame{
+      Eigen::Vector3d(dyn.base_pos_m.x(), dyn.base_pos_m.y(), groundAt(dyn.base_pos_m.head<2>())),
+      yaw};
   ee_pos_m_ = dyn.ee_pos_m;
   ee_R_ = dyn.ee_R;
   com_pos_m_ = dyn.com_pos_m;
@@ -170,7 +177,8 @@ void TrotStack::replanAfterDisturbance(const model::RobotDynamics& dyn) {
   for (int f = 0; f < kNumFeet; ++f) {
     const plan::FootGait& g = gait_.foot(f);
     SwingCorrections& c = correction_[f];
-    if (g.stance || c.count == kMaxSwingCorrections || g.swing_phase > config_.retarget_max_phase) {
+    if (g.stance || touchdown_[f].early_ticks > 0 || c.count == kMaxSwingCorrections ||
+        g.swing_phase > config_.retarget_max_phase) {
       continue;
     }
     Eigen::Vector3d delta = mpc_.foothold_m(f) - swing_[f].foothold_m() - c.total_m();
@@ -203,8 +211,15 @@ Eigen::Vector3d TrotStack::SwingCorrections::total_m() const {
   return sum;
 }
 
-void TrotStack::updateContacts(const model::RobotDynamics& dyn, const control::OperatorCommand& op,
+void TrotStack::updateContacts(const model::RobotDynamics& dyn, const control::RobotState& state,
+                               const control::OperatorCommand& op, const VectorY* last,
                                Contacts& contacts) {
+  // The normal forces the feet were asked for, two ticks back: what the sensor's reading, one
+  // control period old, answers.
+  for (int f = 0; f < kNumFeet; ++f) {
+    asked_fz_N_[1][f] = asked_fz_N_[0][f];
+    asked_fz_N_[0][f] = last != nullptr ? VarLayout::force(*last, f).dot(contacts.normal[f]) : 0.0;
+  }
   // The command the gait and the MPC follow: the operator's, with its acceleration limited, so
   // that a joystick step becomes a ramp the LIP plan can follow without overshooting.
   // With a world-fixed hand target, only as fast as the arm can follow (ArmTarget).
@@ -225,14 +240,25 @@ void TrotStack::updateContacts(const model::RobotDynamics& dyn, const control::O
   const bool moving = dyn.com_vel_m_s.head<2>().norm() > config_.stop_speed_m_s ||
                       std::abs(baseYawRate_rad_s(dyn)) > config_.stop_yaw_rate_rad_s;
   const plan::GaitMode before = gait_.mode();
-  gait_.update(commanded || (before != plan::GaitMode::Standing && moving));
+  // The schedule waits for a foot still extending its swing to find the ground.
+  const bool hold = std::any_of(touchdown_.begin(), touchdown_.end(),
+                                [](const TouchdownState& td) { return td.late_ticks > 0; });
+  gait_.update(commanded || (before != plan::GaitMode::Standing && moving), hold);
   t_s_ += config_.control_dt_s;
 
   bool need_plan = before == plan::GaitMode::Standing && gait_.mode() != plan::GaitMode::Standing;
   for (int f = 0; f < kNumFeet; ++f) {
     scheduled_touchdown_[f] = gait_.foot(f).touchdown;
     need_plan = need_plan || gait_.foot(f).touchdown;
+    // A foot that landed early gave its foothold then; one that has not landed yet gives it when
+    // it does (applyTouchdownEvents).
+    const bool not_landed =
+        state.contact_sensed && !(state.foot_force_N[f] > config_.late_touchdown_force_N);
+    if (gait_.foot(f).touchdown && touchdown_[f].early_ticks == 0 && !not_landed) {
+      terrain_.addFoothold(dyn.foot_pos_m[f]);
+    }
   }
+  updateGround();
   ++ticks_since_plan_;
   if (need_plan) {
     replan(dyn);
@@ -250,13 +276,120 @@ void TrotStack::updateContacts(const model::RobotDynamics& dyn, const control::O
   for (int f = 0; f < kNumFeet; ++f) {
     const plan::FootGait& g = gait_.foot(f);
     if (g.liftoff) {
-      swing_[f].start(dyn.foot_pos_m[f], mpc_.foothold_m(f), gait_.schedule().swingDuration_s());
+      // The MPC plans in the horizontal plane: the foot lands on the estimated ground.
+      Eigen::Vector3d land = mpc_.foothold_m(f);
+      land.z() = terrain_.heightAt(land.head<2>());
+      swing_[f].start(dyn.foot_pos_m[f], land, gait_.schedule().swingDuration_s());
       correction_[f] = SwingCorrections{};
+      touchdown_[f] = TouchdownState{};
     }
     contacts.stance[f] = g.stance;
-    contacts.normal[f] = Eigen::Vector3d::UnitZ();
+    // The ground's normal where the plane fits the footholds. Where it does not (a ramp's foot
+    // or top, stairs) the normal is vertical, and the cone is narrowed: a cone of half-angle
+    // atan(mu) about a normal tilted by a contains the one of half-angle atan(mu) - a about the
+    // vertical, for any ground tilted up to unknown_ground_tilt_rad (or the plane's own tilt).
+    const Eigen::Vector3d n = groundNormal();
+    contacts.normal[f] = terrain_.planar() ? n : Eigen::Vector3d::UnitZ();
+    const double tilt = std::max(config_.unknown_ground_tilt_rad, std::acos(std::min(1.0, n.z())));
+    const double half_angle = std::atan(config_.friction.mu) - tilt;
+    contacts.mu_scale[f] =
+        terrain_.planar() ? 1.0
+                          : std::tan(std::max(0.1 * std::atan(config_.friction.mu), half_angle)) /
+                                config_.friction.mu;
     contacts.force_max_scale[f] = g.stance ? forceBoundScale(g.contact_ramp) : 0.0;
   }
+  applyTouchdownEvents(dyn, state, contacts);
+}
+
+void TrotStack::applyTouchdownEvents(const model::RobotDynamics& dyn,
+                                     const control::RobotState& state, Contacts& contacts) {
+  touchdown_event_.fill(0);
+  if (!state.contact_sensed || gait_.mode() == plan::GaitMode::Standing) return;
+  const double n = std::max(1, config_.gait.contact_ramp_ticks);
+  const double dt = config_.control_dt_s;
+  for (int f = 0; f < kNumFeet; ++f) {
+    const plan::FootGait& g = gait_.foot(f);
+    TouchdownState& td = touchdown_[f];
+    const bool sensed = state.foot_contact[f];
+    if (!g.stance) {
+      // Early: contact in the second half of the swing ends it.
+      if (td.early_ticks == 0 && sensed && g.swing_phase >= config_.early_touchdown_min_phase) {
+        td.early_ticks = 1;
+        td.early_ramp = true;
+        ++early_touchdowns_;
+        touchdown_event_[f] = 1;
+        terrain_.addFoothold(dyn.foot_pos_m[f]);
+      } else if (td.early_ticks > 0) {
+        ++td.early_ticks;
+      }
+      if (td.early_ticks > 0) {
+        contacts.stance[f] = true;
+        contacts.force_max_scale[f] = forceBoundScale(std::min(1.0, td.early_ticks / n));
+      }
+      continue;
+    }
+    if (td.early_ramp) {
+      // In the schedule's stance now: its own ramp restarts at touchdown; keep the early one's.
+      const double early = std::min(1.0, (td.early_ticks + 1) / n);
+      ++td.early_ticks;
+      contacts.force_max_scale[f] = forceBoundScale(std::max(g.contact_ramp, early));
+      if (g.contact_ramp >= 1.0) td.early_ramp = false;
+      continue;
+    }
+    // Late: the schedule says stance, the foot has not touched within the grace, and the swing
+    // has not yet gone its extra depth. The foot keeps moving down; the gait waits for it.
+    const bool extending = td.late_ticks > 0;
+    const bool touching = state.foot_force_N[f] > config_.late_touchdown_force_N;
+    // Asked to carry load, and nothing pushes back: the foot is in the air.
+    const bool unanswered = asked_fz_N_[1][f] > config_.late_touchdown_asked_N && !touching;
+    if (g.touchdown && td.early_ticks == 0) td.unsensed_ticks = touching ? 0 : 1;
+    if (td.unsensed_ticks > 0 && touching) {
+      td.unsensed_ticks = 0;  // landed within the grace: its foothold is known now
+      terrain_.addFoothold(dyn.foot_pos_m[f]);
+    } else if (td.unsensed_ticks > 0 &&
+               (unanswered || td.unsensed_ticks > config_.late_touchdown_grace_ticks)) {
+      td.unsensed_ticks = 0;
+      td.late_ticks = 1;
+      td.late_depth_m = 0.0;
+      td.late_speed_m_s = 0.0;
+      ++late_touchdowns_;
+      touchdown_event_[f] = 2;
+    } else if (td.unsensed_ticks > 0) {
+      ++td.unsensed_ticks;
+    } else if (extending && (touching || td.late_depth_m >= config_.late_touchdown_depth_m)) {
+      // Landed (or gave up): the foot is a stance foot where it is; its foothold is known now,
+      // and its force bound ramps in from here, not from the schedule's touchdown.
+      td.late_ticks = 0;
+      td.late_ramp_ticks = 1;
+      touchdown_event_[f] = 3;
+      terrain_.addFoothold(dyn.foot_pos_m[f]);
+      replan(dyn);  // the step ended now, not at its scheduled time
+    } else if (extending) {
+      ++td.late_ticks;
+    }
+    if (td.late_ticks > 0) {
+      td.late_speed_m_s = std::min(config_.late_touchdown_speed_m_s,
+                                   td.late_speed_m_s + config_.late_touchdown_acc_m_s2 * dt);
+      td.late_depth_m += td.late_speed_m_s * dt;
+      contacts.stance[f] = false;
+      contacts.force_max_scale[f] = 0.0;
+    } else if (td.late_ramp_ticks > 0) {
+      const double late = std::min(1.0, td.late_ramp_ticks / n);
+      contacts.force_max_scale[f] = forceBoundScale(std::min(g.contact_ramp, late));
+      td.late_ramp_ticks = late >= 1.0 ? 0 : td.late_ramp_ticks + 1;
+    }
+  }
+}
+
+PointReference TrotStack::lateSwingReference(int foot) const {
+  const TouchdownState& td = touchdown_[foot];
+  PointReference r;
+  r.pos_m = swing_[foot].foothold_m() + correction_[foot].total_m();
+  r.pos_m.z() -= td.late_depth_m;
+  r.vel_m_s = Eigen::Vector3d(0.0, 0.0, -td.late_speed_m_s);
+  const bool accelerating = td.late_speed_m_s < config_.late_touchdown_speed_m_s;
+  r.acc_m_s2 = Eigen::Vector3d(0.0, 0.0, accelerating ? -config_.late_touchdown_acc_m_s2 : 0.0);
+  return r;
 }
 
 void TrotStack::updateComReference(const model::RobotDynamics& dyn) {
@@ -277,9 +410,35 @@ void TrotStack::updateComReference(const model::RobotDynamics& dyn) {
     com_ref_.vel_m_s.head<2>() += acc * dt;
     com_ref_.pos_m.head<2>() += com_ref_.vel_m_s.head<2>() * dt;
   }
-  com_ref_.pos_m.z() = ground_z_m_ + com_height_m_;
-  com_ref_.vel_m_s.z() = 0.0;
-  com_ref_.acc_m_s2.z() = 0.0;
+  // The CoM at com height above the ground along its normal, carried up and down the slope as
+  // the reference moves over it.
+  com_ref_.pos_m.z() = groundAt(com_ref_.pos_m.head<2>()) + com_height_m_ / groundNormal().z();
+  com_ref_.vel_m_s.z() = ground_gradient_.dot(com_ref_.vel_m_s.head<2>());
+  com_ref_.acc_m_s2.z() = ground_gradient_.dot(com_ref_.acc_m_s2.head<2>());
+}
+
+Eigen::Vector3d TrotStack::groundNormal() const {
+  return Eigen::Vector3d(-ground_gradient_.x(), -ground_gradient_.y(), 1.0).normalized();
+}
+
+void TrotStack::updateGround() {
+  // Each tick the followed plane moves toward the latest fit (first order): planes in between are
+  // planes, and a height under a point moves continuously.
+  const double alpha = std::min(1.0, config_.control_dt_s / config_.terrain_filter_s);
+  ground_a_m_ += alpha * (terrain_.heightAt(Eigen::Vector2d::Zero()) - ground_a_m_);
+  ground_gradient_ += alpha * (terrain_.gradient() - ground_gradient_);
+}
+
+Eigen::Matrix3d TrotStack::terrainOrientation(double yaw_rad) const {
+  // The ground's slope along the heading (s_h) and across it (s_l): pitch nose-up by atan(s_h)
+  // (a negative rotation about the trunk's y axis) and roll by atan(s_l) about its x axis.
+  const Eigen::Vector2d heading(std::cos(yaw_rad), std::sin(yaw_rad));
+  const Eigen::Vector2d left(-heading.y(), heading.x());
+  const double pitch = -std::atan(ground_gradient_.dot(heading));
+  const double roll = std::atan(ground_gradient_.dot(left));
+  return yawMatrix(yaw_rad) *
+         Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()).toRotationMatrix() *
+         Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()).toRotationMatrix();
 }
 
 void TrotStack::updateLevels(const TickContext& tick, std::span<qp::Task> levels) {
@@ -293,15 +452,19 @@ void TrotStack::updateLevels(const TickContext& tick, std::span<qp::Task> levels
   orientation_ref_.alpha_rad_s2 = Eigen::Vector3d{0.0, 0.0, (rate - yaw_rate_ref_rad_s_) / dt};
   yaw_rate_ref_rad_s_ = rate;
   yaw_ref_rad_ += rate * dt;
-  orientation_ref_.R = yawMatrix(yaw_ref_rad_);
+  orientation_ref_.R = terrainOrientation(yaw_ref_rad_);
   orientation_ref_.omega_rad_s = Eigen::Vector3d{0.0, 0.0, rate};
+  // The safe set's tilt band centred on that orientation (world-axis tilts, as the band's rows).
+  const Eigen::Vector3d z_ref = orientation_ref_.R.col(2);
+  safe_set_.tilt_center_x_rad = std::asin(std::clamp(-z_ref.y(), -1.0, 1.0));
+  safe_set_.tilt_center_y_rad = std::asin(std::clamp(z_ref.x(), -1.0, 1.0));
   for (int f = 0; f < kNumFeet; ++f) {
     if (tick.contacts.stance[f]) {
       foot_ref_[f] = PointReference{};
       foot_ref_[f].pos_m = dyn.foot_pos_m[f];
       continue;
     }
-    foot_ref_[f] = swingReference(f);
+    foot_ref_[f] = touchdown_[f].late_ticks > 0 ? lateSwingReference(f) : swingReference(f);
   }
 
   updateHeadingFrame(dyn);
@@ -309,7 +472,7 @@ void TrotStack::updateLevels(const TickContext& tick, std::span<qp::Task> levels
   arm_q_ref_ = arm_.qRef_rad();
   arm_qd_ref_ = arm_.qdRef_rad_s();
 
-  updateBaseSafeSetTask(dyn, tick.v, tick.contacts, config_.safe_set, levels[kLevelSafeSet]);
+  updateBaseSafeSetTask(dyn, tick.v, tick.contacts, safe_set_, levels[kLevelSafeSet]);
   updateSwingFootTask(dyn, tick.v, tick.contacts, foot_ref_, config_.swing_gains, swing_task_);
   updateJointPdTask(tick.q, tick.v, kFirstArmJoint, kNumArmJoints, arm_q_ref_, arm_qd_ref_,
                     config_.arm_gains, arm_task_);
@@ -336,7 +499,7 @@ void TrotStack::updateHeadingFrame(const model::RobotDynamics& dyn) {
   heading_.vel_m_s.head<2>() = v_cmd + pull;
   heading_.vel_m_s.z() = 0.0;
   heading_.origin_m.head<2>() += heading_.vel_m_s.head<2>() * dt;
-  heading_.origin_m.z() = ground_z_m_;
+  heading_.origin_m.z() = groundAt(heading_.origin_m.head<2>());
   heading_.yaw_rad = yaw_ref_rad_;
   heading_.yaw_rate_rad_s = yaw_rate_ref_rad_s_;
 }
@@ -368,6 +531,7 @@ void TrotStack::writeTracking(control::TrackingDiagnostics& t) const {
                           : Eigen::Vector3d(swing_[f].foothold_m() + correction_[f].total_m());
     t.foot_ref_pos_m[f] = foot_ref_[f].pos_m;
     t.scheduled_touchdown[f] = scheduled_touchdown_[f];
+    t.touchdown_event[f] = touchdown_event_[f];
   }
 }
 

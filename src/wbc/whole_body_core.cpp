@@ -128,7 +128,7 @@ void WholeBodyCore::compute(const control::RobotState& state, const control::Ope
   if (guardNonFiniteState(state, counters_, command)) return;
   const model::VectorQ q = model::withUnitQuaternion(state.q);
   dyn_.update(q, state.v);
-  stack_.updateContacts(dyn_, op, contacts_);
+  stack_.updateContacts(dyn_, state, op, have_solution_ ? &y_ : nullptr, contacts_);
   buildCoreLevels(q, state.v);
   const TickContext tick{
       dyn_, q, state.v, op, contacts_, config_.control_dt_s, failures_in_a_row_ > 0};

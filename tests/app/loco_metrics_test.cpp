@@ -288,6 +288,28 @@ TEST(LocoMetricsTest, WritesNothingWithoutATrottingStack) {
   EXPECT_TRUE(m.empty());
 }
 
+TEST(LocoMetricsTest, ProgressClimbAndTouchdownEventsOfACourse) {
+  // Up a ramp and back down past the start: progress is the furthest x beyond the start, climb
+  // the largest height gain (not the final one), and each sensed event is counted once.
+  LocoMetrics metrics(kDt_s, settings());
+  for (long k = 0; k <= 1000; ++k) {
+    LocoTickInput in = trottingTick(k);
+    const double u = k / 1000.0;                            // 0..1 over the course
+    in.base_xy_m = {1.0 + 4.0 * std::sin(M_PI * u), -0.5};  // out to x = 5, back to 1
+    in.base_z_m = 0.42 + 0.4 * std::sin(M_PI * u) - 0.1 * u;
+    if (k == 100) in.touchdown_event = {1, 0, 0, 2};
+    if (k == 101) in.touchdown_event = {0, 0, 0, 0};
+    if (k == 110) in.touchdown_event = {0, 0, 0, 3};
+    metrics.update(in);
+  }
+  Metrics m;
+  metrics.write(m);
+  EXPECT_NEAR(m["progress_x_m"].get<double>(), 4.0, 1e-9);
+  EXPECT_NEAR(m["climb_z_m"].get<double>(), 0.4 * std::sin(M_PI * 0.5 + 0.0) - 0.05, 1e-2);
+  EXPECT_EQ(m["sensed_early_touchdowns"].get<long>(), 1);
+  EXPECT_EQ(m["extended_swings"].get<long>(), 1);
+}
+
 TEST(LocoMetricsTest, EveryKeyWrittenIsInTheCatalogue) {
   LocoMetrics metrics(kDt_s, settings());
   for (long k = 0; k < 2000; ++k) {
@@ -297,7 +319,7 @@ TEST(LocoMetricsTest, EveryKeyWrittenIsInTheCatalogue) {
   }
   Metrics m;
   metrics.write(m);
-  EXPECT_EQ(m.size(), 16u);
+  EXPECT_EQ(m.size(), 20u);
   for (const auto& [key, value] : m.items()) {
     const MetricInfo* info = findMetric(key);
     ASSERT_NE(info, nullptr) << key;

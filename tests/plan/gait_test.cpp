@@ -389,3 +389,34 @@ TEST(Gait, UpdateAllocatesNothing) {
 
 }  // namespace
 }  // namespace quadarm::plan
+
+namespace quadarm::plan {
+namespace {
+
+TEST(Gait, AHeldTickFreezesTheScheduleAndNothingLiftsOffOrTouchesDown) {
+  // A foot still looking for the ground holds the clock: 100 held ticks in the middle of a trot
+  // change no foot's stance, phase or timing, and the trot then resumes where it was.
+  Gait gait(trot());
+  gait.update(true);
+  for (int k = 0; k < 200; ++k) gait.update(true);
+  const int clock = gait.clockTick();
+  const std::array<FootGait, kNumFeet> before = gait.feet();
+  for (int k = 0; k < 100; ++k) {
+    gait.update(true, /*hold=*/true);
+    ASSERT_EQ(gait.clockTick(), clock) << "tick " << k;
+    for (int f = 0; f < kNumFeet; ++f) {
+      ASSERT_EQ(gait.foot(f).stance, before[f].stance) << "foot " << f;
+      ASSERT_FALSE(gait.foot(f).liftoff || gait.foot(f).touchdown) << "foot " << f;
+      ASSERT_DOUBLE_EQ(gait.foot(f).swing_phase, before[f].swing_phase) << "foot " << f;
+    }
+  }
+  gait.update(true);
+  EXPECT_EQ(gait.clockTick(), (clock + 1) % gait.schedule().periodTicks());
+  // Held or not, a held tick of a standing gait stays standing.
+  Gait standing(trot());
+  standing.update(false, true);
+  EXPECT_EQ(standing.mode(), GaitMode::Standing);
+}
+
+}  // namespace
+}  // namespace quadarm::plan

@@ -119,6 +119,24 @@ TEST_F(TasksTest, FrictionRowsAreThePyramidInscribedInTheConeAndSwingFeetCarryNo
     const double f_max = params.f_max_N * contacts.force_max_scale[f];
     EXPECT_NEAR(rows((f_max + 10.0) * n)[5] * params.f_max_N, 10.0, 1e-12);
     EXPECT_GT(rows(-10.0 * n).maxCoeff(), 0.0);  // pulling on the ground is never allowed
+    // The pyramid's corners point up and down the slope (on level ground: along x and y), where
+    // it reaches the full mu: standing still on 20 deg needs tan(0.35) = 0.365 along the slope,
+    // beyond the mu / sqrt(2) = 0.354 of a facet.
+    const Eigen::Vector3d uphill = (Eigen::Vector3d::UnitZ() - n.z() * n).norm() > 1e-9
+                                       ? Eigen::Vector3d(Eigen::Vector3d::UnitZ() - n.z() * n)
+                                       : Eigen::Vector3d::UnitX();
+    const Eigen::Vector3d u = uphill.normalized();
+    EXPECT_LE(rows(100.0 * n + 0.99 * mu * 100.0 * u).maxCoeff(), 0.0);
+    EXPECT_LE(rows(100.0 * n - 0.99 * mu * 100.0 * u).maxCoeff(), 0.0);
+    EXPECT_LE(rows(100.0 * n + 0.99 * mu * 100.0 * n.cross(u)).maxCoeff(), 0.0);
+  }
+  {  // HL on the slope holds a vertical (gravity's) force
+    VectorY y = VectorY::Zero();
+    L::force(y, 2) = Eigen::Vector3d(0.0, 0.0, 100.0);
+    EXPECT_LE((task.D.middleRows<kFrictionRowsPerFoot>(kFrictionRowsPerFoot * 2) * y -
+               task.f.segment<kFrictionRowsPerFoot>(kFrictionRowsPerFoot * 2))
+                  .maxCoeff(),
+              0.0);
   }
   // Swing foot FR: no inequality rows; the equality rows pin its force to zero.
   EXPECT_EQ(task.D.middleRows<kFrictionRowsPerFoot>(kFrictionRowsPerFoot).cwiseAbs().sum(), 0.0);
@@ -284,6 +302,100 @@ TEST_F(TasksTest, ContactRowsAreZeroForSwingFeet) {
   EXPECT_TRUE((task.A.block<3, 24>(0, 0).isApprox(dyn.J_foot[0])));
   EXPECT_TRUE(task.b.segment<3>(9).isApprox(-dyn.Jdot_v_foot[3]));
   EXPECT_EQ(task.A.rightCols<L::kNumForces>().cwiseAbs().maxCoeff(), 0.0);
+}
+
+}  // namespace
+}  // namespace quadarm::wbc
+
+namespace quadarm::wbc {
+namespace {
+
+// World-axis tilts of a base orientation, as the safe set defines them.
+Eigen::Vector2d worldTilts(const Eigen::Matrix3d& R) {
+  return {std::asin(-R(1, 2)), std::asin(R(0, 2))};
+}
+
+TEST(SafeSetTaskTest, TiltRowsPredictTheTiltsOfATrunkThatYawsWhileTilted) {
+  // A trunk tilted 0.3 rad about both axes, turning mostly about its own z: the predicted tilt in
+  // each row must match the tilt the rotation really reaches T later (finite differences of the
+  // rotation R(t) = R exp(w_b t)), and the rows' wdot columns its second derivative.
+  model::RobotDynamics dyn(robot());
+  model::VectorQ q = robot().standPose();
+  const Eigen::Quaterniond quat(Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()) *
+                                Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()) *
+                                Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY()));
+  q.segment<4>(3) << quat.w(), quat.x(), quat.y(), quat.z();
+  model::VectorV v = model::VectorV::Zero();
+  const Eigen::Vector3d w_base(0.1, -0.2, 2.0);
+  v.segment<3>(3) = w_base;
+  dyn.update(q, v);
+  SafeSetParams params;
+  params.tilt_center_x_rad = 0.05;
+  qp::Task task = makeTask("safe_set", 0, kSafeSetRows);
+  updateBaseSafeSetTask(dyn, v, Contacts{}, params, task);
+  const double T = params.lookahead_s, k = 2.0 / (T * T);
+  const Eigen::Matrix3d R = quat.toRotationMatrix();
+  const auto at = [&](double t, const Eigen::Vector3d& wdot) {
+    // R(t) for a base angular velocity w + wdot t (body frame), by small steps.
+    Eigen::Matrix3d Rt = R;
+    const int n = 2000;
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Vector3d w = w_base + wdot * (t * (i + 0.5) / n);
+      Rt = Rt * Eigen::AngleAxisd(w.norm() * t / n, w.normalized()).toRotationMatrix();
+    }
+    return worldTilts(Rt);
+  };
+  const double h = 1e-4;
+  const Eigen::Vector2d theta = worldTilts(R);
+  const Eigen::Vector2d rate =
+      (at(h, Eigen::Vector3d::Zero()) - at(-h, Eigen::Vector3d::Zero())) / (2 * h);
+  const double centre[2] = {params.tilt_center_x_rad, params.tilt_center_y_rad};
+  const Eigen::Vector3d wdot(0.5, 1.0, -2.0);
+  const Eigen::Vector2d acc =
+      (at(h, wdot) + at(-h, wdot) - 2.0 * theta) / (h * h) -
+      (at(h, Eigen::Vector3d::Zero()) + at(-h, Eigen::Vector3d::Zero()) - 2.0 * theta) / (h * h);
+  VectorY y = VectorY::Zero();
+  y.segment<3>(3) = wdot;
+  for (int axis = 0; axis < 2; ++axis) {
+    // Upper row: D y <= k (max - (theta - centre + rate T)).
+    const double predicted = params.tilt_max_rad - task.f[2 + 2 * axis] / k;
+    EXPECT_NEAR(predicted, theta[axis] - centre[axis] + rate[axis] * T, 1e-4) << "axis " << axis;
+    // The wdot columns give the part of the tilt's acceleration that wdot makes.
+    EXPECT_NEAR(task.D.row(2 + 2 * axis).dot(y), acc[axis], 2e-2 * acc.norm()) << "axis " << axis;
+  }
+  // No yaw band by default: its rows are zero.
+  EXPECT_EQ(task.D.middleRows<2>(10).cwiseAbs().sum(), 0.0);
+  // The small-tilt rate (w_world's x and y) is far off here: the test can tell them apart.
+  const Eigen::Vector3d w_world = R * w_base;
+  EXPECT_GT((w_world.head<2>() - rate).norm(), 0.2);
+}
+
+TEST(SafeSetTaskTest, YawBandRowsBoundTheYawAcrossPlusMinusPi) {
+  // A band of +-0.35 rad about a centre of 3.0 rad; the trunk at yaw -3.0 (0.28 rad past +pi from
+  // the centre, the short way round) turning at 1 rad/s: the predicted offset is
+  // 0.283 + 1.0 T, past the band, so the upper row asks for a negative yaw acceleration
+  // (world z of wdot), and a level trunk's row is that world z.
+  model::RobotDynamics dyn(robot());
+  model::VectorQ q = robot().standPose();
+  const Eigen::Quaterniond quat(Eigen::AngleAxisd(-3.0, Eigen::Vector3d::UnitZ()));
+  q.segment<4>(3) << quat.w(), quat.x(), quat.y(), quat.z();
+  model::VectorV v = model::VectorV::Zero();
+  v[5] = 1.0;
+  dyn.update(q, v);
+  SafeSetParams params;
+  params.yaw_max_rad = 0.35;
+  params.yaw_center_rad = 3.0;
+  qp::Task task = makeTask("safe_set", 0, kSafeSetRows);
+  updateBaseSafeSetTask(dyn, v, Contacts{}, params, task);
+  const double T = params.lookahead_s, k = 2.0 / (T * T);
+  const double offset = 2.0 * M_PI - 6.0;  // -3 - 3 + 2 pi
+  EXPECT_NEAR(task.f[10], k * (0.35 - (offset + 1.0 * T)), 1e-9);
+  EXPECT_NEAR(task.f[11], k * (0.35 + (offset + 1.0 * T)), 1e-9);
+  EXPECT_LT(task.f[10], 0.0);
+  VectorY y = VectorY::Zero();
+  y[5] = 1.0;  // base-frame wdot about z: the world z for a level trunk
+  EXPECT_NEAR(task.D.row(10).dot(y), 1.0, 1e-9);
+  EXPECT_NEAR(task.D.row(11).dot(y), -1.0, 1e-9);
 }
 
 }  // namespace

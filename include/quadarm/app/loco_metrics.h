@@ -62,6 +62,7 @@ struct LocoTickInput {
   double t_s = 0.0;
   Eigen::Vector2d base_xy_m = Eigen::Vector2d::Zero();        // the simulated trunk origin
   Eigen::Vector2d base_vel_xy_m_s = Eigen::Vector2d::Zero();  // its horizontal velocity
+  double base_z_m = 0.0;                                      // its height (world)
   double base_yaw_rad = 0.0;                                  // its heading
   double base_yaw_rate_rad_s = 0.0;  // world z component of its angular velocity
   // The operator's command: [vx, vy (m/s) in the heading frame, yaw rate (rad/s)].
@@ -70,6 +71,7 @@ struct LocoTickInput {
   bool trotting = false;  // its gait was "Trotting"
   std::array<bool, control::kNumFeet> stance{};               // the schedule's stance flags
   std::array<bool, control::kNumFeet> scheduled_touchdown{};  // the schedule put the foot down
+  std::array<int, control::kNumFeet> touchdown_event{};    // TrackingDiagnostics::touchdown_event
   std::array<bool, control::kNumFeet> foot_contact{};      // the foot touches the ground (physics)
   std::array<double, control::kNumFeet> foot_slide_m_s{};  // |sliding velocity| of its contact
   bool standing = false;                                   // its gait was "Standing" (loco only)
@@ -140,6 +142,10 @@ class LocoMetrics {
 
   double travel_m_ = 0.0;
   Eigen::Vector2d base_xy_prev_m_ = Eigen::Vector2d::Zero();
+  // The course: the base's start, its furthest x beyond it and its largest height gain.
+  Eigen::Vector3d base_start_m_ = Eigen::Vector3d::Zero();
+  double progress_x_m_ = 0.0, climb_z_m_ = 0.0;
+  long sensed_early_touchdowns_ = 0, extended_swings_ = 0;
 
   std::vector<Eigen::Vector3d> window_;  // heading-frame [vx, vy, yaw rate], a ring
   int window_next_ = 0;

@@ -81,6 +81,10 @@ struct TrackingDiagnostics {
   std::array<Eigen::Vector3d, kNumFeet> foot_ref_pos_m{};  // the swing reference (stance: position)
   // The schedule put this foot down at this tick (a scheduled touchdown), for timing metrics.
   std::array<bool, kNumFeet> scheduled_touchdown{};
+  // What the contact sensors made of the schedule this tick (docs/wbc.md, "Touchdown events"):
+  // 0 nothing, 1 an early touchdown ended the swing, 2 no contact at the scheduled touchdown:
+  // the swing is extended down, 3 an extended swing touched down (or reached its depth).
+  std::array<int, kNumFeet> touchdown_event{};
   // What the arm follows while in this mode (static storage): "joints" (held at its angles;
   // ee_ref_* is then the hand's measured pose), "world" (a world-fixed hand target, the chicken
   // head) or "heading" (a target carried in the base's heading frame). ee_ref_* holds the

@@ -97,7 +97,10 @@ class Gait {
   // Standing, every foot in stance with a settled ramp.
   void reset();
   // One control tick. walk_requested: the operator commands a non-zero base velocity.
-  void update(bool walk_requested);
+  // hold: the schedule's clock stays where it is this tick (a foot that should have landed is
+  // still looking for the ground: the other pair must not lift off before it has). Nothing lifts
+  // off or touches down in a held tick.
+  void update(bool walk_requested, bool hold = false);
 
   GaitMode mode() const { return mode_; }
   const GaitSchedule& schedule() const { return schedule_; }

@@ -16,6 +16,10 @@ struct Contacts {
       Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitZ(),
       Eigen::Vector3d::UnitZ()};
   std::array<double, control::kNumFeet> force_max_scale{1.0, 1.0, 1.0, 1.0};
+  // The foot's friction coefficient as a fraction of FrictionParams::mu, in (0, 1]: less where
+  // the ground's normal is not known (a blind foot on a ramp's edge may stand on ground tilted
+  // from the normal given here, and its true cone is narrower about that normal).
+  std::array<double, control::kNumFeet> mu_scale{1.0, 1.0, 1.0, 1.0};
 };
 
 }  // namespace quadarm::wbc

@@ -29,7 +29,8 @@ struct ManipulationConfig : CoreConfig {
   double ee_integral_max_m_s2 = 30.0;  // the integral term's largest linear acceleration
   double ee_integral_max_rad_s2 = 30.0;
   double ee_integral_leak_s = 5.0;  // the integral decays with this time constant
-  SafeSetParams safe_set;
+  // The trunk's yaw stays within 0.35 rad of where manipulation began (tasks.h, SafeSetParams).
+  SafeSetParams safe_set{.yaw_max_rad = 0.35};
   plan::EeGovernorLimits ee_limits;
 };
 
@@ -38,7 +39,8 @@ class ManipulationStack final : public TaskStack {
   ManipulationStack(const model::RobotModel& model, const ManipulationConfig& config);
   std::vector<qp::Task> makeLevels() const override;
   void reset(const model::RobotDynamics& dyn, const model::VectorQ& q) override;
-  void updateContacts(const model::RobotDynamics& dyn, const control::OperatorCommand& op,
+  void updateContacts(const model::RobotDynamics& dyn, const control::RobotState& state,
+                      const control::OperatorCommand& op, const VectorY* last,
                       Contacts& contacts) override;
   void updateLevels(const TickContext& tick, std::span<qp::Task> levels) override;
   void writeTracking(control::TrackingDiagnostics& tracking) const override;
@@ -53,6 +55,7 @@ class ManipulationStack final : public TaskStack {
   int shoulder_body_ = -1;
   plan::EeGovernor governor_;
   plan::EeGovernorInput governor_in_;
+  SafeSetParams safe_set_;  // config_.safe_set, its yaw band centred on the yaw at reset
   PoseReference ee_ref_, base_ref_;
   Eigen::Matrix<double, 6, 1> ee_integral_ = Eigen::Matrix<double, 6, 1>::Zero();  // m s, rad s
   Eigen::Matrix<double, 6, 1> ee_integral_acc_ = Eigen::Matrix<double, 6, 1>::Zero();

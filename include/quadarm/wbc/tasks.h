@@ -25,7 +25,8 @@ inline constexpr int kTorqueLimitRows = 2 * control::kNumJoints;                
 inline constexpr int kJointLimitRows = 2 * control::kNumJoints;                 // 36
 inline constexpr int kSwingForceRows = 3 * control::kNumFeet;                   // 12
 inline constexpr int kPoseRows = 6;
-inline constexpr int kSafeSetRows = 10;  // height 2, tilt 4, CoM in the support polygon 4
+// Height 2, tilt 4, CoM in the support polygon 4, yaw band 2.
+inline constexpr int kSafeSetRows = 12;
 
 // Rows of different units meet in one level only after scaling, so that no choice of units
 // decides what gives way inside a level (docs/wbc.md, "Scaling"): each inequality row is divided
@@ -167,6 +168,17 @@ struct SafeSetParams {
   double com_margin_m = 0.08;  // inside the support polygon's edges (the arm and the torso's
                                // own accelerations move the CoP beyond the CoM)
   double lookahead_s = 0.10;   // the Taylor look-ahead of the bounds
+  // The tilt band's centre about world x and y (rad): level ground is 0; on a slope the trot
+  // centres it on the trunk's terrain-following reference, so that a 20 deg ramp does not put a
+  // trunk parallel to it at the band's edge.
+  double tilt_center_x_rad = 0.0;
+  double tilt_center_y_rad = 0.0;
+  // A yaw band, |yaw - yaw_center| <= yaw_max (rad; 0: none). In manipulation the hand's task
+  // outranks the base's pose and took the trunk's yaw when the arm's j1 was at its speed limit:
+  // the trunk turned 1.0 rad, the feet's friction use reached the pyramid's edge and all four
+  // slid (manip_soak seeds 3 and 5 fell this way).
+  double yaw_max_rad = 0.0;
+  double yaw_center_rad = 0.0;
 };
 void updateBaseSafeSetTask(const model::RobotDynamics& dyn, const model::VectorV& v,
                            const Contacts& contacts, const SafeSetParams& params, qp::Task& task);

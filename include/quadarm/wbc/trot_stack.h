@@ -21,6 +21,7 @@
 #include "quadarm/plan/gait.h"
 #include "quadarm/plan/lip_mpc.h"
 #include "quadarm/plan/swing_trajectory.h"
+#include "quadarm/plan/terrain_estimate.h"
 #include "quadarm/wbc/arm_target.h"
 #include "quadarm/wbc/loco_tasks.h"
 #include "quadarm/wbc/whole_body_core.h"
@@ -73,6 +74,45 @@ struct TrotConfig : CoreConfig {
   // with the trunk's sway, and does not drift away from the robot.
   double heading_frame_pull_1_s = 2.0;
   SafeSetParams safe_set{0.30, 0.47, 0.35, 0.05, 0.10};
+  // Blind terrain following (issue 11): a plane through the last footholds (plan/
+  // terrain_estimate.h). The CoM's height reference is com height above it, measured along its
+  // normal; the trunk's pitch and roll references, and the safe set's tilt band, follow its
+  // slope; the swing feet land at its height under the foothold; the friction pyramids take its
+  // normal while it fits the footholds. The references follow a plane that moves toward each new
+  // fit with this time constant (s), so that a touchdown does not step them.
+  plan::TerrainParams terrain;
+  double terrain_filter_s = 0.3;
+  // Where the plane does not fit the footholds, the ground under a foot may be tilted up to this
+  // (rad) from the vertical normal the pyramid then takes: its cone is narrowed by as much. On a
+  // ramp's edge the plane is a blend of the flat and the ramp and its tilt is too small: a front
+  // foot on a 20 deg ramp, given forces for a 6 deg one, slid down it. Gravity is vertical, so
+  // walking there needs small tangential forces only (0.115 of the normal at mu 0.5).
+  double unknown_ground_tilt_rad = 0.35;
+  // Touchdown events from the foot contact sensors (RobotState::foot_contact), when the state has
+  // them. A contact sensed in a swing's second half (phase >= early_touchdown_min_phase) ends the
+  // swing: the foot is a stance foot from then on, its force bound ramping in from that tick, and
+  // its position is the foothold the terrain estimate gets. A foot not in contact within
+  // late_touchdown_grace_ticks of its scheduled touchdown (a swing lands at zero speed, and the
+  // sensor, one tick late, needs its threshold's force: on flat ground most feet are seen 2-4
+  // ticks after the schedule) is late: the ground is lower than expected. It swings straight
+  // down from where it is, accelerating at
+  // late_touchdown_acc_m_s2 up to late_touchdown_speed_m_s, for at most late_touchdown_depth_m;
+  // then it is a stance foot whatever the sensor says.
+  // A landed foot, for the late test, reads more than late_touchdown_force_N: less than the
+  // switch's threshold, because a foot that lands on time is loaded slowly by its ramp; a
+  // false reading there only keeps the schedule. The early test uses the switch: in a swing,
+  // noise above a lower threshold would end swings in the air.
+  double early_touchdown_min_phase = 0.5;
+  // Late as soon as the controller has asked the foot for late_touchdown_asked_N and the sensor
+  // reads nothing; at the latest after the grace. On flat ground a foot that landed on time but
+  // was not loaded yet read under 8 N for 8 ticks and more after a push (12 of 72 swings in
+  // trot_push), and extending those pressed it into the ground.
+  int late_touchdown_grace_ticks = 25;
+  double late_touchdown_force_N = 8.0;
+  double late_touchdown_asked_N = 30.0;
+  double late_touchdown_acc_m_s2 = 20.0;
+  double late_touchdown_speed_m_s = 0.4;
+  double late_touchdown_depth_m = 0.08;
   // A base velocity command below these norms counts as zero (m/s, rad/s).
   double walk_threshold_m_s = 1e-3;
   double walk_threshold_rad_s = 1e-3;
@@ -117,7 +157,8 @@ class TrotStack final : public TaskStack {
   TrotStack(const model::RobotModel& model, const TrotConfig& config);
   std::vector<qp::Task> makeLevels() const override;
   void reset(const model::RobotDynamics& dyn, const model::VectorQ& q) override;
-  void updateContacts(const model::RobotDynamics& dyn, const control::OperatorCommand& op,
+  void updateContacts(const model::RobotDynamics& dyn, const control::RobotState& state,
+                      const control::OperatorCommand& op, const VectorY* last,
                       Contacts& contacts) override;
   void updateLevels(const TickContext& tick, std::span<qp::Task> levels) override;
   void writeTracking(control::TrackingDiagnostics& tracking) const override;
@@ -126,6 +167,10 @@ class TrotStack final : public TaskStack {
   const plan::LipMpc& mpc() const { return mpc_; }
   const PointReference& comReference() const { return com_ref_; }
   const ArmTarget& arm() const { return arm_; }
+  const plan::TerrainEstimate& terrain() const { return terrain_; }
+  // Touchdown events so far: contact before the schedule, and swings extended past it.
+  long earlyTouchdowns() const { return early_touchdowns_; }
+  long lateTouchdowns() const { return late_touchdowns_; }
   // Replans between touchdowns, triggered by a CoM velocity off its plan (a push).
   long midStepReplans() const { return mid_step_replans_; }
 
@@ -172,8 +217,39 @@ class TrotStack final : public TaskStack {
   Eigen::Vector3d previous_plan_command_ = Eigen::Vector3d::Zero();
   PointReference com_ref_;
   PoseReference orientation_ref_;
-  double com_height_m_ = 0.45;  // above the mean stance-foot height
-  double ground_z_m_ = 0.0;
+  double com_height_m_ = 0.45;  // above the ground plane, along its normal
+  // The ground: the estimate, and the plane the references follow (z = a + g.xy), filtered.
+  plan::TerrainEstimate terrain_;
+  double ground_a_m_ = 0.0;
+  Eigen::Vector2d ground_gradient_ = Eigen::Vector2d::Zero();
+  double groundAt(const Eigen::Vector2d& xy_m) const {
+    return ground_a_m_ + ground_gradient_.dot(xy_m);
+  }
+  Eigen::Vector3d groundNormal() const;
+  void updateGround();
+  // The trunk's orientation reference: the yaw reference, pitched and rolled with the ground.
+  Eigen::Matrix3d terrainOrientation(double yaw_rad) const;
+  SafeSetParams safe_set_;  // config_.safe_set with its tilt band centred on the ground's slope
+  // What each foot really does, from the contact sensors, against the gait's schedule.
+  struct TouchdownState {
+    int early_ticks = 0;        // > 0: landed this many ticks before its scheduled touchdown
+    bool early_ramp = false;    // its force bound still ramps from the early landing
+    int late_ticks = 0;         // > 0: extending its swing down past the scheduled touchdown
+    double late_depth_m = 0.0;  // how far below the planned landing the extension is
+    double late_speed_m_s = 0.0;
+    int late_ramp_ticks = 0;  // > 0: landed late this many ticks ago, its bound ramping in
+    int unsensed_ticks = 0;   // > 0: in the schedule's stance this many ticks, not yet sensed
+  };
+  std::array<TouchdownState, control::kNumFeet> touchdown_{};
+  std::array<int, control::kNumFeet> touchdown_event_{};  // this tick's (TrackingDiagnostics)
+  std::array<std::array<double, control::kNumFeet>, 2>
+      asked_fz_N_{};  // last tick's, the one before
+  long early_touchdowns_ = 0, late_touchdowns_ = 0;
+  // Applies the sensed touchdown events to the schedule's contacts (updateContacts).
+  void applyTouchdownEvents(const model::RobotDynamics& dyn, const control::RobotState& state,
+                            Contacts& contacts);
+  // A swing extended past its scheduled touchdown: straight down from where it was to land.
+  PointReference lateSwingReference(int foot) const;
   ArmTarget arm_;
   HeadingFrame heading_;
   Eigen::VectorXd arm_q_ref_, arm_qd_ref_;  // arm_'s, sized for updateJointPdTask

@@ -64,7 +64,10 @@ class TaskStack {
   // At the measured state (dyn already updated there).
   virtual void reset(const model::RobotDynamics& dyn, const model::VectorQ& q) = 0;
   // The contact schedule of this tick (a gait advances here, once per tick, before the levels).
-  virtual void updateContacts(const model::RobotDynamics& dyn, const control::OperatorCommand& op,
+  // state: the measured state, with the foot contact sensors when it has them; last: the last
+  // tick's solution (its contact forces are what the feet were asked for), nullptr before one.
+  virtual void updateContacts(const model::RobotDynamics& dyn, const control::RobotState& state,
+                              const control::OperatorCommand& op, const VectorY* last,
                               Contacts& contacts) = 0;
   // Writes the references and the rows of the mode's levels. Allocates nothing.
   virtual void updateLevels(const TickContext& tick, std::span<qp::Task> levels) = 0;
