@@ -1,8 +1,8 @@
 # Issue 11 (not passing yet): blind trot up the 20 degree ramp (friction 0.5), across the 1.5 m top,
 # down the far ramp and onto the flat beyond, at 0.3 m/s, while the hand draws circles of radius
 # 0.05 m in the heading frame's y-z plane, 10 s a turn (the twist held piecewise constant every
-# 0.25 s: a 40-gon), as in trot_ee_moving. The controller block is the flat scenarios' own; the
-# controller's friction coefficient is the scene's 0.5. Today the trot climbs the first ramp's
+# 0.25 s: a 40-gon), as in trot_ee_moving. The controller block is the flat scenarios' own
+# (its friction coefficient 0.4, under the scene's 0.5). Today the trot climbs the first ramp's
 # foot and falls there (docs/wbc.md, "Blind terrain"). It is the issue's target, kept out of scenarios/
 # (which the demo and the suite run whole) until it passes.
 format_version: 1
@@ -11,9 +11,7 @@ description: Blind trot up and down the 20 degree slope at friction 0.5, hand ci
 scene: slope20
 duration_s: 26.0
 initial: {mode: locomanipulation}
-controller:
-  type: wbc
-  wbc: {friction_mu: 0.5}
+controller: {type: wbc}
 timeline:
   - {at_s: 0.5, arm_target: heading}
   - {at_s: 1.0, for_s: 24.0, base_velocity: {vx_m_s: 0.3}}
