@@ -74,6 +74,7 @@ void TrotStack::reset(const model::RobotDynamics& dyn, const model::VectorQ& q) 
   t_s_ = 0.0;
   gait_.reset();
   terrain_.reset(dyn.foot_pos_m);
+  for (int f = 0; f < kNumFeet; ++f) foot_ground_[f] = FootGround{dyn.foot_pos_m[f]};
   ground_a_m_ = terrain_.heightAt(Eigen::Vector2d::Zero());
   ground_gradient_ = terrain_.gradient();
   // The height is the MPC's, set at construction: a reset is also a mode switch, in a tick,
@@ -255,7 +256,7 @@ void TrotStack::updateContacts(const model::RobotDynamics& dyn, const control::R
     const bool not_landed =
         state.contact_sensed && !(state.foot_force_N[f] > config_.late_touchdown_force_N);
     if (gait_.foot(f).touchdown && touchdown_[f].early_ticks == 0 && !not_landed) {
-      terrain_.addFoothold(dyn.foot_pos_m[f]);
+      addFoothold(f, dyn.foot_pos_m[f]);
     }
   }
   updateGround();
@@ -278,24 +279,21 @@ void TrotStack::updateContacts(const model::RobotDynamics& dyn, const control::R
     if (g.liftoff) {
       // The MPC plans in the horizontal plane: the foot lands on the estimated ground.
       Eigen::Vector3d land = mpc_.foothold_m(f);
-      land.z() = terrain_.heightAt(land.head<2>());
+      const FootGround& fg = foot_ground_[f];
+      land.z() = fg.foothold_m.z() + fg.gradient.dot(land.head<2>() - fg.foothold_m.head<2>());
       swing_[f].start(dyn.foot_pos_m[f], land, gait_.schedule().swingDuration_s());
       correction_[f] = SwingCorrections{};
       touchdown_[f] = TouchdownState{};
     }
     contacts.stance[f] = g.stance;
-    // The ground's normal where the plane fits the footholds. Where it does not (a ramp's foot
-    // or top, stairs) the normal is vertical, and the cone is narrowed: a cone of half-angle
-    // atan(mu) about a normal tilted by a contains the one of half-angle atan(mu) - a about the
-    // vertical, for any ground tilted up to unknown_ground_tilt_rad (or the plane's own tilt).
-    const Eigen::Vector3d n = groundNormal();
-    contacts.normal[f] = terrain_.planar() ? n : Eigen::Vector3d::UnitZ();
-    const double tilt = std::max(config_.unknown_ground_tilt_rad, std::acos(std::min(1.0, n.z())));
-    const double half_angle = std::atan(config_.friction.mu) - tilt;
+    // The foot's own ground's normal, its cone narrowed by the normal's last turn: a cone of
+    // half-angle atan(mu) about a normal off by a contains the one of half-angle atan(mu) - a
+    // about it.
+    const FootGround& fg = foot_ground_[f];
+    contacts.normal[f] = Eigen::Vector3d(-fg.gradient.x(), -fg.gradient.y(), 1.0).normalized();
+    const double half_angle = std::atan(config_.friction.mu) - fg.narrow_rad;
     contacts.mu_scale[f] =
-        terrain_.planar() ? 1.0
-                          : std::tan(std::max(0.1 * std::atan(config_.friction.mu), half_angle)) /
-                                config_.friction.mu;
+        std::tan(std::max(0.1 * std::atan(config_.friction.mu), half_angle)) / config_.friction.mu;
     contacts.force_max_scale[f] = g.stance ? forceBoundScale(g.contact_ramp) : 0.0;
   }
   applyTouchdownEvents(dyn, state, contacts);
@@ -318,7 +316,7 @@ void TrotStack::applyTouchdownEvents(const model::RobotDynamics& dyn,
         td.early_ramp = true;
         ++early_touchdowns_;
         touchdown_event_[f] = 1;
-        terrain_.addFoothold(dyn.foot_pos_m[f]);
+        addFoothold(f, dyn.foot_pos_m[f]);
       } else if (td.early_ticks > 0) {
         ++td.early_ticks;
       }
@@ -345,7 +343,7 @@ void TrotStack::applyTouchdownEvents(const model::RobotDynamics& dyn,
     if (g.touchdown && td.early_ticks == 0) td.unsensed_ticks = touching ? 0 : 1;
     if (td.unsensed_ticks > 0 && touching) {
       td.unsensed_ticks = 0;  // landed within the grace: its foothold is known now
-      terrain_.addFoothold(dyn.foot_pos_m[f]);
+      addFoothold(f, dyn.foot_pos_m[f]);
     } else if (td.unsensed_ticks > 0 &&
                (unanswered || td.unsensed_ticks > config_.late_touchdown_grace_ticks)) {
       td.unsensed_ticks = 0;
@@ -362,7 +360,7 @@ void TrotStack::applyTouchdownEvents(const model::RobotDynamics& dyn,
       td.late_ticks = 0;
       td.late_ramp_ticks = 1;
       touchdown_event_[f] = 3;
-      terrain_.addFoothold(dyn.foot_pos_m[f]);
+      addFoothold(f, dyn.foot_pos_m[f]);
       replan(dyn);  // the step ended now, not at its scheduled time
     } else if (extending) {
       ++td.late_ticks;
@@ -415,6 +413,29 @@ void TrotStack::updateComReference(const model::RobotDynamics& dyn) {
   com_ref_.pos_m.z() = groundAt(com_ref_.pos_m.head<2>()) + com_height_m_ / groundNormal().z();
   com_ref_.vel_m_s.z() = ground_gradient_.dot(com_ref_.vel_m_s.head<2>());
   com_ref_.acc_m_s2.z() = ground_gradient_.dot(com_ref_.acc_m_s2.head<2>());
+}
+
+void TrotStack::addFoothold(int foot, const Eigen::Vector3d& p_m) {
+  terrain_.addFoothold(p_m);
+  if (!p_m.allFinite()) return;
+  FootGround& fg = foot_ground_[foot];
+  const Eigen::Vector3d step = p_m - fg.foothold_m;
+  const double length = step.head<2>().norm();
+  if (length >= config_.foot_slope_min_step_m) {
+    const Eigen::Vector2d along = step.head<2>() / length;
+    const Eigen::Vector2d plane = terrain_.gradient();
+    Eigen::Vector2d gradient = along * (step.z() / length) + (plane - along * along.dot(plane));
+    if (gradient.norm() < config_.foot_slope_deadband) gradient.setZero();
+    const double max_gradient = std::tan(config_.terrain.slope_max_rad);
+    if (gradient.norm() > max_gradient) gradient *= max_gradient / gradient.norm();
+    const Eigen::Vector3d n_old(-fg.gradient.x(), -fg.gradient.y(), 1.0);
+    const Eigen::Vector3d n_new(-gradient.x(), -gradient.y(), 1.0);
+    const double turn =
+        std::acos(std::clamp(n_old.normalized().dot(n_new.normalized()), -1.0, 1.0));
+    fg.narrow_rad = std::min(config_.foot_narrow_max_rad, turn);
+    fg.gradient = gradient;
+  }
+  fg.foothold_m = p_m;
 }
 
 Eigen::Vector3d TrotStack::groundNormal() const {

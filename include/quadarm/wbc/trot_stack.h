@@ -82,12 +82,17 @@ struct TrotConfig : CoreConfig {
   // fit with this time constant (s), so that a touchdown does not step them.
   plan::TerrainParams terrain;
   double terrain_filter_s = 0.3;
-  // Where the plane does not fit the footholds, the ground under a foot may be tilted up to this
-  // (rad) from the vertical normal the pyramid then takes: its cone is narrowed by as much. On a
-  // ramp's edge the plane is a blend of the flat and the ramp and its tilt is too small: a front
-  // foot on a 20 deg ramp, given forces for a 6 deg one, slid down it. Gravity is vertical, so
-  // walking there needs small tangential forces only (0.115 of the normal at mu 0.5).
-  double unknown_ground_tilt_rad = 0.35;
+  // Each foot's own ground, for its friction normal and its landing height: the slope between its
+  // last two footholds along its step (steps of at least foot_slope_min_step_m; slopes under
+  // foot_slope_deadband count as level), the plane's slope across it. The plane alone is a blend
+  // at a ramp's foot or top (the hind feet on the flat, the front ones on the ramp): it tilted
+  // 4-9 deg while the front feet stood on 20 deg and pushed outside their true cones (slid
+  // 0.15 m), and it put the hind feet's landings 1-4 cm above the floor. A foot's cone is
+  // narrowed by how much its normal turned at its last step, at most foot_narrow_max_rad: a foot
+  // whose two footholds straddle the ramp's edge reads 9 deg on 20.
+  double foot_slope_min_step_m = 0.05;
+  double foot_slope_deadband = 0.03;
+  double foot_narrow_max_rad = 0.2;
   // Touchdown events from the foot contact sensors (RobotState::foot_contact), when the state has
   // them. A contact sensed in a swing's second half (phase >= early_touchdown_min_phase) ends the
   // swing: the foot is a stance foot from then on, its force bound ramping in from that tick, and
@@ -230,6 +235,14 @@ class TrotStack final : public TaskStack {
   // The trunk's orientation reference: the yaw reference, pitched and rolled with the ground.
   Eigen::Matrix3d terrainOrientation(double yaw_rad) const;
   SafeSetParams safe_set_;  // config_.safe_set with its tilt band centred on the ground's slope
+  struct FootGround {
+    Eigen::Vector3d foothold_m = Eigen::Vector3d::Zero();  // its last
+    Eigen::Vector2d gradient = Eigen::Vector2d::Zero();    // (dz/dx, dz/dy) under it
+    double narrow_rad = 0.0;                               // its cone's narrowing
+  };
+  std::array<FootGround, control::kNumFeet> foot_ground_{};
+  // A touchdown of `foot` at p: the terrain plane's and the foot's own ground.
+  void addFoothold(int foot, const Eigen::Vector3d& p_m);
   // What each foot really does, from the contact sensors, against the gait's schedule.
   struct TouchdownState {
     int early_ticks = 0;        // > 0: landed this many ticks before its scheduled touchdown
