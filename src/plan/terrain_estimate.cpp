@@ -60,8 +60,4 @@ void TerrainEstimate::refit() {
   }
 }
 
-Eigen::Vector3d TerrainEstimate::normal() const {
-  return Eigen::Vector3d(-gradient_.x(), -gradient_.y(), 1.0).normalized();
-}
-
 }  // namespace quadarm::plan

@@ -102,7 +102,6 @@ void TrotStack::reset(const model::RobotDynamics& dyn, const model::VectorQ& q) 
   correction_.fill(SwingCorrections{});
   touchdown_.fill(TouchdownState{});
   touchdown_event_.fill(0);
-  early_touchdowns_ = late_touchdowns_ = 0;
   ticks_since_plan_ = 0;
   mid_step_replans_ = 0;
   arm_.reset(dyn, q);
@@ -290,7 +289,7 @@ void TrotStack::updateContacts(const model::RobotDynamics& dyn, const control::R
     // half-angle atan(mu) about a normal off by a contains the one of half-angle atan(mu) - a
     // about it.
     const FootGround& fg = foot_ground_[f];
-    contacts.normal[f] = Eigen::Vector3d(-fg.gradient.x(), -fg.gradient.y(), 1.0).normalized();
+    contacts.normal[f] = plan::normalOfGradient(fg.gradient);
     const double half_angle = std::atan(config_.friction.mu) - fg.narrow_rad;
     contacts.mu_scale[f] =
         std::tan(std::max(0.1 * std::atan(config_.friction.mu), half_angle)) / config_.friction.mu;
@@ -314,7 +313,6 @@ void TrotStack::applyTouchdownEvents(const model::RobotDynamics& dyn,
       if (td.early_ticks == 0 && sensed && g.swing_phase >= config_.early_touchdown_min_phase) {
         td.early_ticks = 1;
         td.early_ramp = true;
-        ++early_touchdowns_;
         touchdown_event_[f] = 1;
         addFoothold(f, dyn.foot_pos_m[f]);
       } else if (td.early_ticks > 0) {
@@ -350,7 +348,6 @@ void TrotStack::applyTouchdownEvents(const model::RobotDynamics& dyn,
       td.late_ticks = 1;
       td.late_depth_m = 0.0;
       td.late_speed_m_s = 0.0;
-      ++late_touchdowns_;
       touchdown_event_[f] = 2;
     } else if (td.unsensed_ticks > 0) {
       ++td.unsensed_ticks;
@@ -428,10 +425,9 @@ void TrotStack::addFoothold(int foot, const Eigen::Vector3d& p_m) {
     if (gradient.norm() < config_.foot_slope_deadband) gradient.setZero();
     const double max_gradient = std::tan(config_.terrain.slope_max_rad);
     if (gradient.norm() > max_gradient) gradient *= max_gradient / gradient.norm();
-    const Eigen::Vector3d n_old(-fg.gradient.x(), -fg.gradient.y(), 1.0);
-    const Eigen::Vector3d n_new(-gradient.x(), -gradient.y(), 1.0);
-    const double turn =
-        std::acos(std::clamp(n_old.normalized().dot(n_new.normalized()), -1.0, 1.0));
+    const Eigen::Vector3d n_old = plan::normalOfGradient(fg.gradient);
+    const Eigen::Vector3d n_new = plan::normalOfGradient(gradient);
+    const double turn = std::acos(std::clamp(n_old.dot(n_new), -1.0, 1.0));
     fg.narrow_rad = std::min(config_.foot_narrow_max_rad, turn);
     fg.gradient = gradient;
   }
@@ -439,7 +435,7 @@ void TrotStack::addFoothold(int foot, const Eigen::Vector3d& p_m) {
 }
 
 Eigen::Vector3d TrotStack::groundNormal() const {
-  return Eigen::Vector3d(-ground_gradient_.x(), -ground_gradient_.y(), 1.0).normalized();
+  return plan::normalOfGradient(ground_gradient_);
 }
 
 void TrotStack::updateGround() {

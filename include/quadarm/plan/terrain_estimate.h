@@ -3,12 +3,11 @@
 //   z = a + b x + c y   (world, m)
 // fitted by least squares through the most recent footholds (the feet's measured positions at
 // touchdown), started from the four stance feet. It gives
-//   - the ground height under any point, for the CoM's height reference and the swing feet's
-//     landing height;
-//   - the ground's gradient, for the trunk's pitch and roll references;
-//   - its normal, for the friction pyramids, but only while the plane fits every foothold within
-//     fit_tolerance_m (planar()): a plane through the treads of a staircase tilts about 18 deg
-//     while every tread is flat, so there the contact normal stays vertical.
+//   - the ground height under any point, for the CoM's height reference;
+//   - the ground's gradient, for the trunk's pitch and roll references, and across a foot's step
+//     for that foot's own ground (wbc/trot_stack.h);
+//   - whether it fits every foothold within fit_tolerance_m (planar()): a plane through the
+//     treads of a staircase tilts about 18 deg while every tread is flat.
 // The heights are those of the feet's reference points (the same point dyn.foot_pos_m gives), so
 // a foot's landing height needs no radius correction. Fixed-size storage: nothing allocates after
 // construction.
@@ -17,6 +16,11 @@
 #include <Eigen/Core>
 
 namespace quadarm::plan {
+
+// The unit upward normal of a surface z(x, y) with gradient (dz/dx, dz/dy).
+inline Eigen::Vector3d normalOfGradient(const Eigen::Vector2d& gradient) {
+  return Eigen::Vector3d(-gradient.x(), -gradient.y(), 1.0).normalized();
+}
 
 struct TerrainParams {
   int footholds = 8;              // fitted over the last this many touchdowns (2 of each foot)
@@ -43,7 +47,7 @@ class TerrainEstimate {
   // (dz/dx, dz/dy) of the plane.
   const Eigen::Vector2d& gradient() const { return gradient_; }
   // The plane's unit normal, pointing up.
-  Eigen::Vector3d normal() const;
+  Eigen::Vector3d normal() const { return normalOfGradient(gradient_); }
   // The largest distance (vertical, m) of a fitted foothold from the plane.
   double maxResidual_m() const { return max_residual_m_; }
   bool planar() const { return max_residual_m_ <= params_.fit_tolerance_m; }

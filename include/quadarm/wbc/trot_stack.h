@@ -173,9 +173,6 @@ class TrotStack final : public TaskStack {
   const PointReference& comReference() const { return com_ref_; }
   const ArmTarget& arm() const { return arm_; }
   const plan::TerrainEstimate& terrain() const { return terrain_; }
-  // Touchdown events so far: contact before the schedule, and swings extended past it.
-  long earlyTouchdowns() const { return early_touchdowns_; }
-  long lateTouchdowns() const { return late_touchdowns_; }
   // Replans between touchdowns, triggered by a CoM velocity off its plan (a push).
   long midStepReplans() const { return mid_step_replans_; }
 
@@ -257,7 +254,6 @@ class TrotStack final : public TaskStack {
   std::array<int, control::kNumFeet> touchdown_event_{};  // this tick's (TrackingDiagnostics)
   std::array<std::array<double, control::kNumFeet>, 2>
       asked_fz_N_{};  // last tick's, the one before
-  long early_touchdowns_ = 0, late_touchdowns_ = 0;
   // Applies the sensed touchdown events to the schedule's contacts (updateContacts).
   void applyTouchdownEvents(const model::RobotDynamics& dyn, const control::RobotState& state,
                             Contacts& contacts);
