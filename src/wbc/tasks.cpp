@@ -241,20 +241,23 @@ void updateBaseSafeSetTask(const model::RobotDynamics& dyn, const model::VectorV
   task.f.setZero();
   const double T = params.lookahead_s;
   const double k = 2.0 / (T * T);  // x + xd T + xdd T^2 / 2 <= x_max  <=>  xdd <= k (...)
-  // Height of the trunk origin above the mean stance-foot contact point.
-  double ground_z = 0.0;
+  // Height of the trunk origin above the mean stance-foot contact point, along the height axis
+  // (v's linear part is the base's world velocity).
+  Eigen::Vector3d ground = Eigen::Vector3d::Zero();
   int stance = 0;
   for (int f = 0; f < kNumFeet; ++f) {
     if (!contacts.stance[f]) continue;
-    ground_z += dyn.foot_pos_m[f].z();
+    ground += dyn.foot_pos_m[f];
     ++stance;
   }
-  if (stance > 0) ground_z /= stance;
-  const double z = dyn.base_pos_m.z() - ground_z;
-  const double zd = v[2];
-  task.D(0, 2) = 1.0;
+  const Eigen::Vector3d& axis = params.height_axis;
+  // No stance foot (a fuzzed or airborne state): the height above the world's origin.
+  if (stance > 0) ground /= stance;
+  const double z = axis.dot(dyn.base_pos_m - ground);
+  const double zd = axis.dot(v.head<3>());
+  task.D.block<1, 3>(0, 0) = axis.transpose();
   task.f[0] = k * (params.height_max_m - z - zd * T);
-  task.D(1, 2) = -1.0;
+  task.D.block<1, 3>(1, 0) = -axis.transpose();
   task.f[1] = -k * (params.height_min_m - z - zd * T);
 
   // Tilt about world x and y: the trunk's z axis z_b gives theta_x = asin(-z_b.y), theta_y =

@@ -74,7 +74,10 @@ void TrotStack::reset(const model::RobotDynamics& dyn, const model::VectorQ& q) 
   t_s_ = 0.0;
   gait_.reset();
   terrain_.reset(dyn.foot_pos_m);
-  for (int f = 0; f < kNumFeet; ++f) foot_ground_[f] = FootGround{dyn.foot_pos_m[f]};
+  for (int f = 0; f < kNumFeet; ++f) {
+    foot_ground_[f] =
+        FootGround{dyn.foot_pos_m[f], Eigen::Vector2d::Zero(), plan::FootFrictionCone{}};
+  }
   ground_a_m_ = terrain_.heightAt(Eigen::Vector2d::Zero());
   ground_gradient_ = terrain_.gradient();
   // The height is the MPC's, set at construction: a reset is also a mode switch, in a tick,
@@ -285,12 +288,10 @@ void TrotStack::updateContacts(const model::RobotDynamics& dyn, const control::R
       touchdown_[f] = TouchdownState{};
     }
     contacts.stance[f] = g.stance;
-    // The foot's own ground's normal, its cone narrowed by the normal's last turn: a cone of
-    // half-angle atan(mu) about a normal off by a contains the one of half-angle atan(mu) - a
-    // about it.
+    // The cone common to the grounds the foot may stand on (plan/foot_friction_cone.h).
     const FootGround& fg = foot_ground_[f];
-    contacts.normal[f] = plan::normalOfGradient(fg.gradient);
-    const double half_angle = std::atan(config_.friction.mu) - fg.narrow_rad;
+    contacts.normal[f] = fg.cone.normal;
+    const double half_angle = std::atan(config_.friction.mu) - fg.cone.narrow_rad;
     contacts.mu_scale[f] =
         std::tan(std::max(0.1 * std::atan(config_.friction.mu), half_angle)) / config_.friction.mu;
     contacts.force_max_scale[f] = g.stance ? forceBoundScale(g.contact_ramp) : 0.0;
@@ -423,12 +424,9 @@ void TrotStack::addFoothold(int foot, const Eigen::Vector3d& p_m) {
     const Eigen::Vector2d plane = terrain_.gradient();
     Eigen::Vector2d gradient = along * (step.z() / length) + (plane - along * along.dot(plane));
     if (gradient.norm() < config_.foot_slope_deadband) gradient.setZero();
-    const double max_gradient = std::tan(config_.terrain.slope_max_rad);
-    if (gradient.norm() > max_gradient) gradient *= max_gradient / gradient.norm();
-    const Eigen::Vector3d n_old = plan::normalOfGradient(fg.gradient);
-    const Eigen::Vector3d n_new = plan::normalOfGradient(gradient);
-    const double turn = std::acos(std::clamp(n_old.dot(n_new), -1.0, 1.0));
-    fg.narrow_rad = std::min(config_.foot_narrow_max_rad, turn);
+    gradient = plan::clampedGradient(gradient, config_.terrain.slope_max_rad);
+    fg.cone = plan::footFrictionCone(fg.gradient, gradient, config_.friction.mu,
+                                     config_.foot_narrow_max_rad);
     fg.gradient = gradient;
   }
   fg.foothold_m = p_m;
@@ -475,6 +473,7 @@ void TrotStack::updateLevels(const TickContext& tick, std::span<qp::Task> levels
   const Eigen::Vector3d z_ref = orientation_ref_.R.col(2);
   safe_set_.tilt_center_x_rad = std::asin(std::clamp(-z_ref.y(), -1.0, 1.0));
   safe_set_.tilt_center_y_rad = std::asin(std::clamp(z_ref.x(), -1.0, 1.0));
+  safe_set_.height_axis = groundNormal();
   for (int f = 0; f < kNumFeet; ++f) {
     if (tick.contacts.stance[f]) {
       foot_ref_[f] = PointReference{};

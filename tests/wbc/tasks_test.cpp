@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <utility>
 
 #include <Eigen/Geometry>
 
@@ -368,6 +369,45 @@ TEST(SafeSetTaskTest, TiltRowsPredictTheTiltsOfATrunkThatYawsWhileTilted) {
   // The small-tilt rate (w_world's x and y) is far off here: the test can tell them apart.
   const Eigen::Vector3d w_world = R * w_base;
   EXPECT_GT((w_world.head<2>() - rate).norm(), 0.2);
+}
+
+TEST(SafeSetTaskTest, HeightAlongTheGroundNormalIsTheSameOnARampAsOnTheFloor) {
+  // The standing robot, and the same robot turned rigidly by 20 deg about world y, as it stands
+  // on a 20 deg ramp. Measured along the ramp's normal its height above its feet is the one it
+  // has on the floor (but for the feet's radius); measured vertically it is not (the ramp's trunk
+  // is 1/cos(20 deg) higher above its feet's mean, less the feet's spread along the slope).
+  const auto heightRead = [](const model::VectorQ& q, const SafeSetParams& params) {
+    model::RobotDynamics dyn(robot());
+    dyn.update(q, model::VectorV::Zero());
+    Contacts contacts;
+    contacts.stance.fill(true);
+    qp::Task task = makeTask("safe_set", 0, kSafeSetRows);
+    updateBaseSafeSetTask(dyn, model::VectorV::Zero(), contacts, params, task);
+    const double T = params.lookahead_s, k = 2.0 / (T * T);
+    return std::pair{params.height_max_m - task.f[0] / k, task};
+  };
+  const model::VectorQ flat = robot().standPose();
+  const Eigen::Quaterniond tilt(Eigen::AngleAxisd(-0.349, Eigen::Vector3d::UnitY()));
+  model::VectorQ ramp = flat;
+  ramp.head<3>() = tilt * flat.head<3>();
+  const Eigen::Quaterniond base(flat[3], flat[4], flat[5], flat[6]);
+  const Eigen::Quaterniond turned = tilt * base;
+  ramp.segment<4>(3) << turned.w(), turned.x(), turned.y(), turned.z();
+  SafeSetParams along_normal;
+  along_normal.height_axis = tilt * Eigen::Vector3d::UnitZ();
+  const auto [h_flat, flat_task] = heightRead(flat, SafeSetParams{});
+  const auto [h_ramp, ramp_task] = heightRead(ramp, along_normal);
+  const auto [h_vertical, vertical_task] = heightRead(ramp, SafeSetParams{});
+  // The feet's points are their spheres' lowest in world z (robot_dynamics.h): on the ramp they
+  // sit r (1 - cos 20 deg) lower along its normal than the rigidly turned ones.
+  const double r = robot().footRadius_m();
+  EXPECT_NEAR(h_ramp, h_flat - r * (1.0 - std::cos(0.349)), 1e-9);
+  EXPECT_GT(std::abs(h_vertical - h_flat), 0.01);
+  // Its rows are the axis on the base's world linear acceleration.
+  VectorY y = VectorY::Zero();
+  y.head<3>() = along_normal.height_axis;
+  EXPECT_NEAR(ramp_task.D.row(0).dot(y), 1.0, 1e-12);
+  EXPECT_NEAR(ramp_task.D.row(1).dot(y), -1.0, 1e-12);
 }
 
 TEST(SafeSetTaskTest, YawBandRowsBoundTheYawAcrossPlusMinusPi) {

@@ -179,6 +179,11 @@ struct SafeSetParams {
   // slid (manip_soak seeds 3 and 5 fell this way).
   double yaw_max_rad = 0.0;
   double yaw_center_rad = 0.0;
+  // The unit direction the height band is measured along (world): up on level ground; the trot
+  // sets its ground's normal, so that a trunk the same height above a 20 deg ramp as above the
+  // floor reads the same (measured vertically it reads 1 / cos(20 deg) = 6 % higher, and the band's
+  // top pulled it down, hard enough to unload its feet).
+  Eigen::Vector3d height_axis = Eigen::Vector3d::UnitZ();
 };
 void updateBaseSafeSetTask(const model::RobotDynamics& dyn, const model::VectorV& v,
                            const Contacts& contacts, const SafeSetParams& params, qp::Task& task);

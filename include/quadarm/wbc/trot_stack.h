@@ -18,6 +18,7 @@
 #include <array>
 #include <vector>
 
+#include "quadarm/plan/foot_friction_cone.h"
 #include "quadarm/plan/gait.h"
 #include "quadarm/plan/lip_mpc.h"
 #include "quadarm/plan/swing_trajectory.h"
@@ -87,9 +88,11 @@ struct TrotConfig : CoreConfig {
   // foot_slope_deadband count as level), the plane's slope across it. The plane alone is a blend
   // at a ramp's foot or top (the hind feet on the flat, the front ones on the ramp): it tilted
   // 4-9 deg while the front feet stood on 20 deg and pushed outside their true cones (slid
-  // 0.15 m), and it put the hind feet's landings 1-4 cm above the floor. A foot's cone is
-  // narrowed by how much its normal turned at its last step, at most foot_narrow_max_rad: a foot
-  // whose two footholds straddle the ramp's edge reads 9 deg on 20.
+  // 0.15 m), and it put the hind feet's landings 1-4 cm above the floor. A foot's friction cone
+  // holds on every ground from its chord to as far again past it (plan/foot_friction_cone.h),
+  // narrowed at most foot_narrow_max_rad: a foot whose two footholds straddle the ramp's edge
+  // reads 9 deg on 20. (The cone about the chord narrowed by the whole turn of its normal, before,
+  // left no vertical load on the second step up the ramp, and the climb braked to a stop.)
   double foot_slope_min_step_m = 0.05;
   double foot_slope_deadband = 0.03;
   double foot_narrow_max_rad = 0.2;
@@ -235,7 +238,7 @@ class TrotStack final : public TaskStack {
   struct FootGround {
     Eigen::Vector3d foothold_m = Eigen::Vector3d::Zero();  // its last
     Eigen::Vector2d gradient = Eigen::Vector2d::Zero();    // (dz/dx, dz/dy) under it
-    double narrow_rad = 0.0;                               // its cone's narrowing
+    plan::FootFrictionCone cone;                           // its friction cone
   };
   std::array<FootGround, control::kNumFeet> foot_ground_{};
   // A touchdown of `foot` at p: the terrain plane's and the foot's own ground.

@@ -1,0 +1,26 @@
+#include "quadarm/plan/foot_friction_cone.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "quadarm/plan/terrain_estimate.h"
+
+namespace quadarm::plan {
+
+Eigen::Vector2d clampedGradient(const Eigen::Vector2d& g, double max_rad) {
+  const double max_norm = std::tan(max_rad);
+  return g.norm() > max_norm ? Eigen::Vector2d(g * (max_norm / g.norm())) : g;
+}
+
+FootFrictionCone footFrictionCone(const Eigen::Vector2d& previous_gradient,
+                                  const Eigen::Vector2d& chord, double mu, double narrow_max_rad) {
+  const Eigen::Vector2d far = clampedGradient(2.0 * chord - previous_gradient, std::atan(mu));
+  const Eigen::Vector3d n_near = normalOfGradient(chord);
+  const Eigen::Vector3d n_far = normalOfGradient(far);
+  // A cone of half-angle atan(mu) about either normal contains the one of half-angle
+  // atan(mu) - spread / 2 about their bisector; so do those about the normals in between.
+  const double spread = std::acos(std::clamp(n_near.dot(n_far), -1.0, 1.0));
+  return FootFrictionCone{(n_near + n_far).normalized(), std::min(narrow_max_rad, 0.5 * spread)};
+}
+
+}  // namespace quadarm::plan
