@@ -45,13 +45,14 @@ void updateDynamicsTask(const model::RobotDynamics& dyn, qp::Task& task) {
   task.b = -dyn.h.head<kDynamicsRows>();
 }
 
-void updateContactTask(const model::RobotDynamics& dyn, const Contacts& contacts, qp::Task& task) {
+void updateContactTask(const model::RobotDynamics& dyn, const model::VectorV& v,
+                       const Contacts& contacts, double velocity_gain_1_s, qp::Task& task) {
   task.A.setZero();
   task.b.setZero();
   for (int f = 0; f < kNumFeet; ++f) {
     if (!contacts.stance[f]) continue;  // swing foot: 0 = 0
     task.A.block<3, L::kNumVdot>(3 * f, L::kVdotStart) = dyn.J_foot[f];
-    task.b.segment<3>(3 * f) = -dyn.Jdot_v_foot[f];
+    task.b.segment<3>(3 * f) = -dyn.Jdot_v_foot[f] - velocity_gain_1_s * (dyn.J_foot[f] * v);
   }
 }
 

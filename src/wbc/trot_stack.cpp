@@ -46,6 +46,7 @@ plan::LipMpcParams mpcParamsFor(const model::RobotModel& model, const TrotConfig
 
 TrotConfig::TrotConfig() {
   regularisation.force_continuity = 0.98;
+  contact_velocity_gain_1_s = 50.0;
 }
 
 TrotStack::TrotStack(const model::RobotModel& model, const TrotConfig& config)
@@ -406,9 +407,11 @@ void TrotStack::updateComReference(const model::RobotDynamics& dyn) {
     com_ref_.vel_m_s.head<2>() += acc * dt;
     com_ref_.pos_m.head<2>() += com_ref_.vel_m_s.head<2>() * dt;
   }
-  // The CoM at com height above the ground along its normal, carried up and down the slope as
-  // the reference moves over it.
-  com_ref_.pos_m.z() = groundAt(com_ref_.pos_m.head<2>()) + com_height_m_ / groundNormal().z();
+  // The CoM at com height above the ground, vertically, carried up and down the slope as the
+  // reference moves over it. The MPC places the feet about the CoM's vertical projection, so
+  // the legs stand about vertical and their length is the vertical height: measured along the
+  // ramp's normal, the CoM stood 1 / cos(20 deg) higher and the legs reached their straight knees.
+  com_ref_.pos_m.z() = groundAt(com_ref_.pos_m.head<2>()) + com_height_m_;
   com_ref_.vel_m_s.z() = ground_gradient_.dot(com_ref_.vel_m_s.head<2>());
   com_ref_.acc_m_s2.z() = ground_gradient_.dot(com_ref_.acc_m_s2.head<2>());
 }

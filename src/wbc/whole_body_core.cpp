@@ -66,7 +66,7 @@ void WholeBodyCore::buildCoreLevels(const model::VectorQ& q, const model::Vector
   updateFrictionTask(contacts_, config_.friction, friction_);
   updateTorqueLimitTask(dyn_, torque_);
   copyRowsInto({&dynamics_, &swing_, &friction_, &torque_}, levels_[kLevelPhysics]);
-  updateContactTask(dyn_, contacts_, levels_[kLevelContacts]);
+  updateContactTask(dyn_, v, contacts_, config_.contact_velocity_gain_1_s, levels_[kLevelContacts]);
   updateJointLimitTask(model_, q, v, config_.joint_limits, joint_limits_);
   updateSelfCollisionTask(dyn_, v, self_collision_params_, self_collision_);
   copyRowsInto({&joint_limits_, &self_collision_}, levels_[kLevelJointLimits]);

@@ -290,6 +290,41 @@ TEST_F(TasksTest, BasePoseRowsProduceTheCommandedAcceleration) {
   }
 }
 
+TEST_F(TasksTest, ContactRowsBringAStanceFootToRestAtTheirRate) {
+  // The gain's part of a stance foot's acceleration, measured by stepping the configuration with
+  // a vdot that meets the rows (finite differences of J v), is -K v: at the same state, the
+  // rows with K = 50/s accelerate each stance foot by -50 v more than those with K = 0.
+  model::RobotDynamics after(robot());
+  constexpr double kGain = 50.0;
+  for (int c = 0; c < 3; ++c) {
+    const model::VectorQ q = test::randomConfiguration(robot(), rng);
+    const model::VectorV v = 0.3 * test::randomVelocity(rng);
+    dyn.update(q, v);
+    Contacts contacts;
+    contacts.stance = {true, false, true, true};
+    std::array<std::array<Eigen::Vector3d, control::kNumFeet>, 2> accel{};
+    for (int g = 0; g < 2; ++g) {
+      qp::Task task = makeTask("contacts", kContactRows, 0);
+      updateContactTask(dyn, v, contacts, g * kGain, task);
+      const Eigen::MatrixXd A = task.A.leftCols<L::kNumVdot>();
+      const model::VectorV vdot = A.completeOrthogonalDecomposition().solve(task.b);
+      constexpr double dt = 1e-6;
+      stepWith(q, v, vdot, dt, after);
+      for (int f = 0; f < control::kNumFeet; ++f) {
+        accel[g][f] = (after.J_foot[f] * (v + dt * vdot) - dyn.J_foot[f] * v) / dt;
+      }
+      dyn.update(q, v);
+    }
+    for (int f : {0, 2, 3}) {
+      const Eigen::Vector3d v0 = dyn.J_foot[f] * v;
+      EXPECT_LT((accel[1][f] - accel[0][f] + kGain * v0).norm(),
+                1e-3 * std::max(1.0, kGain * v0.norm()))
+          << "config " << c << " foot " << f;
+      EXPECT_GT(kGain * v0.norm(), 1.0);  // the test can tell the gain from none
+    }
+  }
+}
+
 TEST_F(TasksTest, ContactRowsAreZeroForSwingFeet) {
   qp::Task task = makeTask("contacts", kContactRows, 0);
   const model::VectorQ q = test::randomConfiguration(robot(), rng);
@@ -297,7 +332,7 @@ TEST_F(TasksTest, ContactRowsAreZeroForSwingFeet) {
   dyn.update(q, v);
   Contacts contacts;
   contacts.stance = {true, true, false, true};
-  updateContactTask(dyn, contacts, task);
+  updateContactTask(dyn, v, contacts, 0.0, task);
   EXPECT_EQ(task.A.middleRows<3>(6).cwiseAbs().maxCoeff(), 0.0);
   EXPECT_EQ(task.b.segment<3>(6).cwiseAbs().maxCoeff(), 0.0);
   EXPECT_TRUE((task.A.block<3, 24>(0, 0).isApprox(dyn.J_foot[0])));

@@ -136,8 +136,11 @@ qp::Task makeTask(const char* name, int equality_rows, int inequality_rows);
 
 // Floating-base dynamics (4): [M_b, -J_cb^T] y = -h_b. 6 equality rows.
 void updateDynamicsTask(const model::RobotDynamics& dyn, qp::Task& task);
-// No contact motion (3): [J_c, 0] y = -Jdot_c v for stance feet; zero rows for swing feet. 12 rows.
-void updateContactTask(const model::RobotDynamics& dyn, const Contacts& contacts, qp::Task& task);
+// No contact motion (3): [J_c, 0] y = -Jdot_c v - K J_c v for stance feet (K = velocity_gain_1_s:
+// a foot that touched down moving, or slides, is brought to rest at that rate instead of being
+// carried on at its velocity); zero rows for swing feet. 12 rows.
+void updateContactTask(const model::RobotDynamics& dyn, const model::VectorV& v,
+                       const Contacts& contacts, double velocity_gain_1_s, qp::Task& task);
 // Friction pyramids with normal-force bounds, 6 rows per stance foot (rows divided by f_max_N):
 //   f_min <= n.f <= f_max * force_max_scale,  |t_i.f| <= (mu / sqrt 2) n.f.
 // A swing foot's rows are zero (0 <= 0): its force is pinned by updateSwingForceTask instead.

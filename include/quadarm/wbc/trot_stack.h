@@ -30,7 +30,13 @@
 namespace quadarm::wbc {
 
 struct TrotConfig : CoreConfig {
-  TrotConfig();  // the regularisation's force_continuity at 0.98 (RegularisationWeights)
+  // The regularisation's force_continuity at 0.98 (RegularisationWeights); the contact rows'
+  // velocity gain at 50/s (CoreConfig): a foot landing early still moves (a hind foot meeting
+  // a ramp mid-swing came down at 0.6 m/s), and a recovery step's foot slides; without the gain
+  // the rows keep that velocity and the stance legs chase it (trot_soak seed 4's worst stance
+  // slip was 6.3 cm at 0 and 2.2 cm at 50/s; 0 in manipulation, where it raised the soak's joint
+  // limit counters).
+  TrotConfig();
   // Period 0.6 s; duty 0.6 so that the two pairs overlap by 30 ticks, longer than the 20-tick
   // contact ramps (at duty 0.5 one pair would ramp down while the other is still in the air).
   // 20 ticks: the force bound rises by 15 N a tick; with 10 ticks a landing foot's force, which

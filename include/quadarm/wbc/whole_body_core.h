@@ -32,6 +32,9 @@ struct CoreConfig {
   FrictionParams friction;
   JointLimitParams joint_limits;
   RegularisationWeights regularisation;
+  // The no-contact-motion rows bring a stance foot's velocity to zero at this rate (1/s):
+  // J_c vdot = -Jdot_c v - K J_c v. 0 keeps whatever velocity the foot has (updateContactTask).
+  double contact_velocity_gain_1_s = 0.0;
   int fallback_hold_ticks = 25;  // 50 ms at 500 Hz of holding the last solution, then damp
   double damp_kp_Nm_rad = 150.0;
   double damp_kd_Nm_s_rad = 5.0;
