@@ -63,7 +63,7 @@ const std::vector<MetricInfo>& metricCatalogue() {
       {"torque_saturated_ticks", MetricType::Number,
        "ticks where the controller's eq. (11) torque exceeded a motor limit before any clamp"},
       {"friction_violation_ticks", MetricType::Number,
-       "ticks where a commanded stance force left the controller's friction pyramid or bounds"},
+       "ticks where a commanded stance force left the controller's friction polygon or bounds"},
       {"self_collision_ticks", MetricType::Number,
        "control periods in which the arm touched the trunk or a leg"},
       {"self_collision_first", MetricType::Text,

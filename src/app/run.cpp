@@ -83,11 +83,14 @@ namespace {
 // What can only be checked with the scene loaded: the controller's friction coefficient may not
 // exceed the terrain's (the controller would plan forces the ground cannot give).
 void checkAgainstScene(const Scenario& scenario, const sim::Simulation& sim) {
-  if (scenario.controller.type == "wbc" &&
-      scenario.controller.wbc.friction.mu > sim.terrainFrictionMin()) {
+  if (scenario.controller.type != "wbc") return;
+  // friction_mu sets both modes' coefficient; without it each mode has its own default.
+  const double mu =
+      std::max(scenario.controller.wbc.friction.mu, scenario.controller.trot.friction.mu);
+  if (mu > sim.terrainFrictionMin()) {
     throw InputError(scenario.path + ": field 'controller.wbc.friction_mu': expected at most the " +
                      "terrain's friction coefficient " + std::to_string(sim.terrainFrictionMin()) +
-                     ", found " + std::to_string(scenario.controller.wbc.friction.mu));
+                     ", found " + std::to_string(mu));
   }
 }
 

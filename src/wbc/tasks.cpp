@@ -56,10 +56,11 @@ void updateContactTask(const model::RobotDynamics& dyn, const model::VectorV& v,
   }
 }
 
-double inscribedPyramidSlope(double mu) {
-  // A facet pair |t_i.f| <= s n.f on each of two orthogonal tangents: the pyramid's corners are at
-  // s sqrt(2) n.f from the normal, so s = mu / sqrt(2) keeps the whole pyramid inside the cone.
-  return mu / std::sqrt(2.0);
+double inscribedFacetSlope(double mu, int facets) {
+  // Facets t_k.f <= s n.f at N evenly spaced tangents t_k: the polygon's corners, between two
+  // facets, are at s / cos(pi / N) n.f from the normal, so s = mu cos(pi / N) keeps the whole
+  // polygon inside the cone.
+  return mu * std::cos(M_PI / facets);
 }
 
 void updateFrictionTask(const Contacts& contacts, const FrictionParams& params, qp::Task& task) {
@@ -68,29 +69,32 @@ void updateFrictionTask(const Contacts& contacts, const FrictionParams& params, 
   const double scale = 1.0 / params.f_max_N;  // rows in fractions of the full normal force
   for (int f = 0; f < kNumFeet; ++f) {
     if (!contacts.stance[f]) continue;  // swing: zero rows; the force is pinned by equalities
+    const int facets = params.facets == kMaxFrictionFacets ? kMaxFrictionFacets : 4;
     const double slope =
-        inscribedPyramidSlope(params.mu * std::clamp(contacts.mu_scale[f], 1e-3, 1.0));
+        inscribedFacetSlope(params.mu * std::clamp(contacts.mu_scale[f], 1e-3, 1.0), facets);
     const int row = kFrictionRowsPerFoot * f;
     const int col = L::forceStart(f);
     const Eigen::Vector3d n = contacts.normal[f].normalized();
-    // Tangents at 45 deg to the ground's uphill direction u (world x projected on the plane where
-    // the ground is level), so that the pyramid's corners, where it reaches the full mu, point up
-    // and down the slope and across it. Holding still on a slope of angle a needs tan(a)
-    // along it: 0.364 on 20 deg, more than the mu / sqrt(2) = 0.354 of a facet at friction 0.5.
+    // Corners on the ground's uphill direction u (world x projected on the plane where the ground
+    // is level), so that the polygon reaches the full mu up and down the slope: holding still on
+    // a slope of angle a needs tan(a) along it, 0.364 on 20 deg. The facets' tangents lie
+    // half-way between corners.
     Eigen::Vector3d u = Eigen::Vector3d::UnitZ() - n.z() * n;  // uphill, |u| = sin(a)
     if (u.norm() < 1e-6) u = Eigen::Vector3d::UnitX() - n.x() * n;
     if (u.norm() < 1e-6) u = Eigen::Vector3d::UnitY() - n.y() * n;
     u.normalize();
-    const Eigen::Vector3d t1 = (u + n.cross(u)).normalized();
-    const Eigen::Vector3d t2 = n.cross(t1);
-    task.D.block<1, 3>(row + 0, col) = -scale * n.transpose();  // -n.f <= -f_min
-    task.D.block<1, 3>(row + 1, col) = scale * (t1 - slope * n).transpose();
-    task.D.block<1, 3>(row + 2, col) = scale * (-t1 - slope * n).transpose();
-    task.D.block<1, 3>(row + 3, col) = scale * (t2 - slope * n).transpose();
-    task.D.block<1, 3>(row + 4, col) = scale * (-t2 - slope * n).transpose();
-    task.D.block<1, 3>(row + 5, col) = scale * n.transpose();  // n.f <= f_max * ramp
+    const Eigen::Vector3d w = n.cross(u);
+    task.D.block<1, 3>(row, col) = -scale * n.transpose();  // -n.f <= -f_min
+    for (int k = 0; k < facets; ++k) {
+      const double phi = M_PI * (2 * k + 1) / facets;
+      const Eigen::Vector3d t = std::cos(phi) * u + std::sin(phi) * w;
+      task.D.block<1, 3>(row + 1 + k, col) = scale * (t - slope * n).transpose();
+    }
+    task.D.block<1, 3>(row + kFrictionRowsPerFoot - 1, col) =
+        scale * n.transpose();  // n.f <= f_max
     const double f_max = std::max(params.f_min_N, params.f_max_N * contacts.force_max_scale[f]);
-    task.f.segment<kFrictionRowsPerFoot>(row) << -scale * params.f_min_N, 0, 0, 0, 0, scale * f_max;
+    task.f[row] = -scale * params.f_min_N;
+    task.f[row + kFrictionRowsPerFoot - 1] = scale * f_max;
   }
 }
 

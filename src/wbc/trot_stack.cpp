@@ -47,6 +47,8 @@ plan::LipMpcParams mpcParamsFor(const model::RobotModel& model, const TrotConfig
 TrotConfig::TrotConfig() {
   regularisation.force_continuity = 0.98;
   contact_velocity_gain_1_s = 50.0;
+  friction.mu = 0.45;
+  friction.facets = kMaxFrictionFacets;
 }
 
 TrotStack::TrotStack(const model::RobotModel& model, const TrotConfig& config)

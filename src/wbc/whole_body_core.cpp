@@ -13,8 +13,8 @@ using L = VarLayout;
 
 namespace {
 
-// A commanded force counts as outside its pyramid when a scaled row (fractions of f_max) is
-// violated by more than this, relative to the row's bound.
+// A commanded force counts as outside its friction polygon when a scaled row (fractions of f_max)
+// is violated by more than this, relative to the row's bound.
 constexpr double kFrictionTolerance = 1e-6;
 // Relative tolerance on the torque limit before a torque counts as saturated.
 constexpr double kTorqueTolerance = 1e-6;

@@ -139,6 +139,16 @@ TEST_F(BadInputTest, FileDurationMustCoverOneControlPeriod) {
                        "found '0.001'");
 }
 
+TEST_F(BadInputTest, AControllerFrictionAboveTheTerrainsIsRefused) {
+  // The flat scene's ground has friction 0.6; friction_mu sets both modes' coefficient.
+  const std::string s = file("s.yaml", std::string(kShort) +
+                                           "initial: {mode: manipulation}\n"
+                                           "controller: {type: wbc, wbc: {friction_mu: 0.65}}\n");
+  expectQuadarmRefuses({"run", s, "--metrics", path("m.json")},
+                       "s.yaml: field 'controller.wbc.friction_mu': expected at most the terrain's "
+                       "friction coefficient 0.600000, found 0.650000");
+}
+
 TEST_F(BadInputTest, IntegerFlagsAreChecked) {
   const std::string s = file("s.yaml", kShort);
   expectQuadarmRefuses({"run", s, "--seed", "-1"},

@@ -170,7 +170,7 @@ TEST(CliTest, DumpHqpWritesReplayableProblemFiles) {
   // physics, contacts, joint_limits, safe_set, end_effector, base_pose, regularisation
   ASSERT_EQ(problem.levels.size(), 7u);
   EXPECT_EQ(problem.levels[0].A.rows(), 6 + 12);   // dynamics, swing-force pins
-  EXPECT_EQ(problem.levels[0].D.rows(), 24 + 36);  // friction, torque limits
+  EXPECT_EQ(problem.levels[0].D.rows(), 40 + 36);  // friction (10 a foot), torque limits
   EXPECT_EQ(problem.levels[1].A.rows(), 12);       // no contact motion
   EXPECT_EQ(problem.levels[2].D.rows(), 36 + 3);   // joint limits, self-collision (3 guards)
 }

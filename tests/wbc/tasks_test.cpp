@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <string>
 #include <utility>
 
 #include <Eigen/Geometry>
@@ -86,66 +87,70 @@ TEST_F(TasksTest, TorqueLimitRowsAreEquationEightAgainstTheLimits) {
   }
 }
 
-TEST_F(TasksTest, FrictionRowsAreThePyramidInscribedInTheConeAndSwingFeetCarryNothing) {
-  qp::Task task = makeTask("friction", 0, kFrictionRows);
-  qp::Task swing = makeTask("swing", kSwingForceRows, 0);
-  Contacts contacts;
-  contacts.stance = {true, false, true, true};
-  contacts.normal[2] = Eigen::Vector3d(0.0, std::sin(0.35), std::cos(0.35));  // a 20 deg slope
-  contacts.force_max_scale[3] = 0.5;  // HR ramping in: half the normal-force bound
-  const FrictionParams params{0.5, 5.0, 300.0};
-  updateFrictionTask(contacts, params, task);
-  updateSwingForceTask(contacts, swing);
-  const double mu = params.mu;
-  for (int f : {0, 2, 3}) {
-    const Eigen::Vector3d n = contacts.normal[f];
-    const auto rows = [&](const Eigen::Vector3d& force) {
-      VectorY y = VectorY::Zero();
-      L::force(y, f) = force;
-      return Eigen::VectorXd(task.D.middleRows<kFrictionRowsPerFoot>(kFrictionRowsPerFoot * f) * y -
-                             task.f.segment<kFrictionRowsPerFoot>(kFrictionRowsPerFoot * f));
-    };
-    std::normal_distribution<double> normal(0.0, 1.0);
-    for (int k = 0; k < 50; ++k) {
-      // A random tangent direction: the pyramid contains the circle of slope mu / sqrt(2) (its
-      // inscribed cone) and lies inside the true cone of slope mu, so a force just outside the
-      // true cone is outside the pyramid in every direction.
-      const Eigen::Vector3d t =
-          n.cross(Eigen::Vector3d(normal(rng), normal(rng), normal(rng))).normalized();
-      EXPECT_LE(rows(100.0 * n + 0.999 * mu / std::sqrt(2.0) * 100.0 * t).maxCoeff(), 0.0);
-      EXPECT_GT(rows(100.0 * n + 1.001 * mu * 100.0 * t).maxCoeff(), 0.0);
+TEST_F(TasksTest, FrictionRowsAreThePolygonInscribedInTheConeAndSwingFeetCarryNothing) {
+  for (const int facets : {4, 8}) {
+    SCOPED_TRACE("facets " + std::to_string(facets));
+    qp::Task task = makeTask("friction", 0, kFrictionRows);
+    qp::Task swing = makeTask("swing", kSwingForceRows, 0);
+    Contacts contacts;
+    contacts.stance = {true, false, true, true};
+    contacts.normal[2] = Eigen::Vector3d(0.0, std::sin(0.35), std::cos(0.35));  // a 20 deg slope
+    contacts.force_max_scale[3] = 0.5;  // HR ramping in: half the normal-force bound
+    const FrictionParams params{0.5, 5.0, 300.0, facets};
+    updateFrictionTask(contacts, params, task);
+    updateSwingForceTask(contacts, swing);
+    const double mu = params.mu;
+    for (int f : {0, 2, 3}) {
+      const Eigen::Vector3d n = contacts.normal[f];
+      const auto rows = [&](const Eigen::Vector3d& force) {
+        VectorY y = VectorY::Zero();
+        L::force(y, f) = force;
+        return Eigen::VectorXd(task.D.middleRows<kFrictionRowsPerFoot>(kFrictionRowsPerFoot * f) *
+                                   y -
+                               task.f.segment<kFrictionRowsPerFoot>(kFrictionRowsPerFoot * f));
+      };
+      std::normal_distribution<double> normal(0.0, 1.0);
+      for (int k = 0; k < 50; ++k) {
+        // A random tangent direction: the polygon contains the circle of slope mu cos(pi / N) (its
+        // inscribed cone) and lies inside the true cone of slope mu, so a force just outside the
+        // true cone is outside the polygon in every direction.
+        const Eigen::Vector3d t =
+            n.cross(Eigen::Vector3d(normal(rng), normal(rng), normal(rng))).normalized();
+        EXPECT_LE(rows(100.0 * n + 0.999 * mu * std::cos(M_PI / facets) * 100.0 * t).maxCoeff(),
+                  0.0);
+        EXPECT_GT(rows(100.0 * n + 1.001 * mu * 100.0 * t).maxCoeff(), 0.0);
+      }
+      // Rows are in fractions of f_max: 3 N short of the minimum, 10 N above the maximum.
+      EXPECT_NEAR(rows(2.0 * n)[0] * params.f_max_N, 3.0, 1e-12);
+      const double f_max = params.f_max_N * contacts.force_max_scale[f];
+      EXPECT_NEAR(rows((f_max + 10.0) * n)[kFrictionRowsPerFoot - 1] * params.f_max_N, 10.0, 1e-12);
+      EXPECT_GT(rows(-10.0 * n).maxCoeff(), 0.0);  // pulling on the ground is never allowed
+      // The polygon's corners point up and down the slope (on level ground: along x and y), where
+      // it reaches the full mu: standing still on 20 deg needs tan(0.35) = 0.365 along the slope.
+      const Eigen::Vector3d uphill = (Eigen::Vector3d::UnitZ() - n.z() * n).norm() > 1e-9
+                                         ? Eigen::Vector3d(Eigen::Vector3d::UnitZ() - n.z() * n)
+                                         : Eigen::Vector3d::UnitX();
+      const Eigen::Vector3d u = uphill.normalized();
+      EXPECT_LE(rows(100.0 * n + 0.99 * mu * 100.0 * u).maxCoeff(), 0.0);
+      EXPECT_LE(rows(100.0 * n - 0.99 * mu * 100.0 * u).maxCoeff(), 0.0);
+      EXPECT_LE(rows(100.0 * n + 0.99 * mu * 100.0 * n.cross(u)).maxCoeff(), 0.0);
     }
-    // Rows are in fractions of f_max: 3 N short of the minimum, 10 N above the maximum.
-    EXPECT_NEAR(rows(2.0 * n)[0] * params.f_max_N, 3.0, 1e-12);
-    const double f_max = params.f_max_N * contacts.force_max_scale[f];
-    EXPECT_NEAR(rows((f_max + 10.0) * n)[5] * params.f_max_N, 10.0, 1e-12);
-    EXPECT_GT(rows(-10.0 * n).maxCoeff(), 0.0);  // pulling on the ground is never allowed
-    // The pyramid's corners point up and down the slope (on level ground: along x and y), where
-    // it reaches the full mu: standing still on 20 deg needs tan(0.35) = 0.365 along the slope,
-    // beyond the mu / sqrt(2) = 0.354 of a facet.
-    const Eigen::Vector3d uphill = (Eigen::Vector3d::UnitZ() - n.z() * n).norm() > 1e-9
-                                       ? Eigen::Vector3d(Eigen::Vector3d::UnitZ() - n.z() * n)
-                                       : Eigen::Vector3d::UnitX();
-    const Eigen::Vector3d u = uphill.normalized();
-    EXPECT_LE(rows(100.0 * n + 0.99 * mu * 100.0 * u).maxCoeff(), 0.0);
-    EXPECT_LE(rows(100.0 * n - 0.99 * mu * 100.0 * u).maxCoeff(), 0.0);
-    EXPECT_LE(rows(100.0 * n + 0.99 * mu * 100.0 * n.cross(u)).maxCoeff(), 0.0);
-  }
-  {  // HL on the slope holds a vertical (gravity's) force
+    {  // HL on the slope holds a vertical (gravity's) force
+      VectorY y = VectorY::Zero();
+      L::force(y, 2) = Eigen::Vector3d(0.0, 0.0, 100.0);
+      EXPECT_LE((task.D.middleRows<kFrictionRowsPerFoot>(kFrictionRowsPerFoot * 2) * y -
+                 task.f.segment<kFrictionRowsPerFoot>(kFrictionRowsPerFoot * 2))
+                    .maxCoeff(),
+                0.0);
+    }
+    // Swing foot FR: no inequality rows; the equality rows pin its force to zero.
+    EXPECT_EQ(task.D.middleRows<kFrictionRowsPerFoot>(kFrictionRowsPerFoot).cwiseAbs().sum(), 0.0);
     VectorY y = VectorY::Zero();
-    L::force(y, 2) = Eigen::Vector3d(0.0, 0.0, 100.0);
-    EXPECT_LE((task.D.middleRows<kFrictionRowsPerFoot>(kFrictionRowsPerFoot * 2) * y -
-               task.f.segment<kFrictionRowsPerFoot>(kFrictionRowsPerFoot * 2))
-                  .maxCoeff(),
-              0.0);
+    L::force(y, 1) = Eigen::Vector3d(1.0, -2.0, 3.0);
+    EXPECT_TRUE((swing.A * y - swing.b).segment<3>(3).isApprox(Eigen::Vector3d(1.0, -2.0, 3.0)));
+    L::force(y, 0) = Eigen::Vector3d(4.0, 5.0, 6.0);  // a stance foot's force is not pinned
+    EXPECT_EQ((swing.A * y - swing.b).segment<3>(0).norm(), 0.0);
   }
-  // Swing foot FR: no inequality rows; the equality rows pin its force to zero.
-  EXPECT_EQ(task.D.middleRows<kFrictionRowsPerFoot>(kFrictionRowsPerFoot).cwiseAbs().sum(), 0.0);
-  VectorY y = VectorY::Zero();
-  L::force(y, 1) = Eigen::Vector3d(1.0, -2.0, 3.0);
-  EXPECT_TRUE((swing.A * y - swing.b).segment<3>(3).isApprox(Eigen::Vector3d(1.0, -2.0, 3.0)));
-  L::force(y, 0) = Eigen::Vector3d(4.0, 5.0, 6.0);  // a stance foot's force is not pinned
-  EXPECT_EQ((swing.A * y - swing.b).segment<3>(0).norm(), 0.0);
 }
 
 TEST_F(TasksTest, JointLimitBoundsStopTheTaylorPredictionAtTheLimit) {

@@ -22,7 +22,7 @@ struct ControllerCounters {
       0;  // ticks where the state had NaN/inf and the safe command was sent
   // Ticks where the controller's own eq. (11) torque exceeded a motor limit before any clamp.
   long torque_saturated_ticks = 0;
-  // Ticks where a commanded stance force left the controller's friction pyramid or its normal
+  // Ticks where a commanded stance force left the controller's friction polygon or its normal
   // force bounds, or a swing foot was commanded a force (relative tolerance 1e-6).
   long friction_violation_ticks = 0;
   // Mode switches taken, and mode events refused (wbc/mode_supervisor.h); 0 for one-mode

@@ -19,8 +19,11 @@ namespace quadarm::wbc {
 
 inline constexpr int kDynamicsRows = 6;
 inline constexpr int kContactRows = 3 * control::kNumFeet;  // 12
-inline constexpr int kFrictionRowsPerFoot = 6;
-inline constexpr int kFrictionRows = kFrictionRowsPerFoot * control::kNumFeet;  // 24
+// The friction polygon's rows per stance foot: the normal-force minimum, up to kMaxFrictionFacets
+// facets (FrictionParams::facets; the rows of unused ones are zero), the normal-force maximum.
+inline constexpr int kMaxFrictionFacets = 8;
+inline constexpr int kFrictionRowsPerFoot = kMaxFrictionFacets + 2;             // 10
+inline constexpr int kFrictionRows = kFrictionRowsPerFoot * control::kNumFeet;  // 40
 inline constexpr int kTorqueLimitRows = 2 * control::kNumJoints;                // 36
 inline constexpr int kJointLimitRows = 2 * control::kNumJoints;                 // 36
 inline constexpr int kSwingForceRows = 3 * control::kNumFeet;                   // 12
@@ -33,15 +36,21 @@ inline constexpr int kSafeSetRows = 12;
 // by a physical scale of its own quantity, so its slack is a fraction of that scale.
 struct FrictionParams {
   // The controller's friction coefficient of the true (circular) cone, at or below the terrain's.
-  // The pyramid the QP sees is inscribed in that cone: its four facets have slope mu / sqrt(2)
-  // per tangent axis, so even its corners stay inside the cone.
+  // The polygonal cone the QP sees is inscribed in it: `facets` facets of slope
+  // mu cos(pi / facets), so even its corners stay inside the cone. Four (a pyramid) give 0.71 mu
+  // between the corners, eight 0.92 mu. The trot uses eight: trotting up 20 deg on four, a
+  // diagonal pair's lateral forces put both stance feet on a facet, no forward push was left, and
+  // the climb lost speed every step. Manipulation keeps four: on eight, manip_abuse's joint speed
+  // counter went from 11 to 79 ticks (more tangential force, more aggressive motion).
   double mu = 0.4;
   double f_min_N = 5.0;    // minimum normal force of a stance foot
   double f_max_N = 300.0;  // maximum normal force of a stance foot (also the rows' scale)
+  int facets = 4;          // 4 or kMaxFrictionFacets
 };
 
-// Slope of each facet of the pyramid inscribed in the cone of coefficient mu.
-double inscribedPyramidSlope(double mu);
+// Slope of each facet of the polygon of `facets` facets inscribed in the cone of coefficient mu:
+// mu cos(pi / facets).
+double inscribedFacetSlope(double mu, int facets);
 
 struct JointLimitParams {
   double control_dt_s = 0.002;
@@ -141,7 +150,8 @@ void updateDynamicsTask(const model::RobotDynamics& dyn, qp::Task& task);
 // carried on at its velocity); zero rows for swing feet. 12 rows.
 void updateContactTask(const model::RobotDynamics& dyn, const model::VectorV& v,
                        const Contacts& contacts, double velocity_gain_1_s, qp::Task& task);
-// Friction pyramids with normal-force bounds, 6 rows per stance foot (rows divided by f_max_N):
+// Friction polygons with normal-force bounds, kFrictionRowsPerFoot rows per stance foot (rows
+// divided by f_max_N):
 //   f_min <= n.f <= f_max * force_max_scale,  |t_i.f| <= (mu / sqrt 2) n.f.
 // A swing foot's rows are zero (0 <= 0): its force is pinned by updateSwingForceTask instead.
 void updateFrictionTask(const Contacts& contacts, const FrictionParams& params, qp::Task& task);

@@ -35,7 +35,11 @@ struct TrotConfig : CoreConfig {
   // a ramp mid-swing came down at 0.6 m/s), and a recovery step's foot slides; without the gain
   // the rows keep that velocity and the stance legs chase it (trot_soak seed 4's worst stance
   // slip was 6.3 cm at 0 and 2.2 cm at 50/s; 0 in manipulation, where it raised the soak's joint
-  // limit counters).
+  // limit counters). Its friction polygon has eight facets (FrictionParams). Its friction
+  // coefficient is 0.45 (manipulation's 0.4; both under every
+  // scene's terrain, checked when a scenario runs): trotting up 20 deg at 0.4, no stance foot's
+  // cone left room for the forward push of the steps' second halves (0.4 is 21.8 deg about a
+  // normal 20 deg off the vertical), and the climb stopped at the ramp's foot.
   TrotConfig();
   // Period 0.6 s; duty 0.6 so that the two pairs overlap by 30 ticks, longer than the 20-tick
   // contact ramps (at duty 0.5 one pair would ramp down while the other is still in the air).
@@ -84,7 +88,7 @@ struct TrotConfig : CoreConfig {
   // Blind terrain following (issue 11): a plane through the last footholds (plan/
   // terrain_estimate.h). The CoM's height reference is com height above it, measured along its
   // normal; the trunk's pitch and roll references, and the safe set's tilt band, follow its
-  // slope; the swing feet land at its height under the foothold; the friction pyramids take its
+  // slope; the swing feet land at its height under the foothold; the friction polygons take its
   // normal while it fits the footholds. The references follow a plane that moves toward each new
   // fit with this time constant (s), so that a touchdown does not step them.
   plan::TerrainParams terrain;

@@ -5,7 +5,7 @@
 // solves the HQP, turns the solution into torques (eq. 11), checks what it sends, and falls back
 // explicitly when the solve fails. Its levels, highest first:
 //   physics:      floating-base dynamics (4) and swing feet carry no force (equalities);
-//                 friction pyramids with normal bounds and torque limits (8) (inequalities).
+//                 friction polygons with normal bounds and torque limits (8) (inequalities).
 //                 Always feasible together: joint accelerations are free, so any feasible forces
 //                 and torques have a motion (docs/wbc.md). Hence eq. (11) stays inside the motor
 //                 limits without a clamp;
@@ -113,7 +113,7 @@ class WholeBodyCore {
   // Eq. (11) at the current state; counts a saturation before the last-resort clamp.
   void torquesFrom(const VectorY& y, control::JointCommand& command);
   void dampToStand(const control::RobotState& state, control::JointCommand& command) const;
-  // True when y keeps the friction pyramids, the normal bounds and the swing pins.
+  // True when y keeps the friction polygons, the normal bounds and the swing pins.
   bool forcesKeepFriction(const VectorY& y) const;
   // first_unsolved: the first level whose status is not Solved, -1 when all are.
   void writeDiagnostics(qp::HqpStatus status, bool solved, int first_unsolved);
