@@ -101,6 +101,8 @@ void CsvLog::writeHeader() {
     // The arm's target is in ee_ref_*_m above (world frame); here what it is and the simulated
     // hand against it.
     out << ",arm_target,ee_sim_x_m,ee_sim_y_m,ee_sim_z_m,ee_dev_m";
+    for (int f = 0; f < control::kNumFeet; ++f)
+      out << ",ground_normal_err_" << model::kFootNames[f] << "_rad";
   }
   out << '\n';
 }
@@ -168,6 +170,7 @@ void CsvLog::write(const control::RobotState& state, const control::JointCommand
       out << ',' << armTargetCode(tracking->arm_target);
       position(loco.ee_sim_m);
       out << ',' << loco.ee_dev_m;
+      for (double err : loco.ground_normal_err_rad) out << ',' << err;
     }
   }
   out << '\n';

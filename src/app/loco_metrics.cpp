@@ -89,10 +89,12 @@ LocoTickInput locoTickInput(const sim::Simulation& sim, const control::RobotStat
     in.hand_target = followsHandTarget(tracking->arm_target);
     in.ee_target_m = tracking->ee_ref_pos_m;
     in.ee_sim_m = hand.position();
+    in.ground_normal_est = tracking->ground_normal;
   }
   for (int f = 0; f < kNumFeet; ++f) {
     in.foot_contact[f] = sim.footInContact(f);
     in.foot_slide_m_s[f] = sim.footSlideVelocity(f).norm();
+    in.ground_normal[f] = sim.footGroundNormal(f);
   }
   return in;
 }
@@ -123,6 +125,16 @@ const LocoTick& LocoMetrics::update(const LocoTickInput& in) {
   for (int event : in.touchdown_event) {
     sensed_early_touchdowns_ += event == 1;
     extended_swings_ += event == 2;
+  }
+  // The ground normal's estimate against the physics, under each stance foot on the ground.
+  for (int f = 0; f < kNumFeet; ++f) {
+    const Eigen::Vector3d& n = in.ground_normal[f];
+    const Eigen::Vector3d& est = in.ground_normal_est[f];
+    if (!in.loco || !in.stance[f] || !in.foot_contact[f] || n.norm() == 0.0 || est.norm() == 0.0)
+      continue;
+    const double err = std::acos(std::clamp(n.normalized().dot(est.normalized()), -1.0, 1.0));
+    tick_.ground_normal_err_rad[f] = err;
+    normal_err_max_rad_ = std::max(normal_err_max_rad_, err);
   }
 
   // The base's velocity in the heading frame (rotated by -yaw), averaged over the last period.
@@ -240,6 +252,7 @@ void LocoMetrics::write(Metrics& m) const {
   m["base_travel_m"] = travel_m_;
   m["progress_x_m"] = progress_x_m_;
   m["climb_z_m"] = climb_z_m_;
+  m["terrain_normal_err_max_rad"] = normal_err_max_rad_;
   m["sensed_early_touchdowns"] = sensed_early_touchdowns_;
   m["extended_swings"] = extended_swings_;
   if (steady_ticks_ > 0) {

@@ -123,6 +123,8 @@ const std::vector<MetricInfo>& metricCatalogue() {
        "scheduled touchdowns with no physical touchdown within half a swing"},
       {"progress_x_m", MetricType::Number, "the base's furthest x beyond its start (m)"},
       {"climb_z_m", MetricType::Number, "the base's largest height gain over its start (m)"},
+      {"terrain_normal_err_max_rad", MetricType::Number,
+       "largest angle between a stance foot's estimated and true ground normals (rad)"},
       {"sensed_early_touchdowns", MetricType::Number,
        "swings the contact sensors ended early (a touchdown in the swing's second half)"},
       {"extended_swings", MetricType::Number,

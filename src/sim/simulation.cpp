@@ -120,6 +120,20 @@ bool Simulation::footInContact(int foot) const {
   return false;
 }
 
+Eigen::Vector3d Simulation::footGroundNormal(int foot) const {
+  const int geom = foot_geoms_[foot];
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (int i = 0; i < data_->ncon; ++i) {
+    const mjContact& c = data_->contact[i];
+    if (c.geom1 != geom && c.geom2 != geom) continue;
+    // frame[0:3] points from geom1 to geom2; the ground's normal points into the foot.
+    Eigen::Vector3d n(c.frame[0], c.frame[1], c.frame[2]);
+    if (c.geom1 == geom) n = -n;
+    sum += n;
+  }
+  return sum.norm() > 0.0 ? Eigen::Vector3d(sum.normalized()) : Eigen::Vector3d::Zero();
+}
+
 Eigen::Vector2d Simulation::footSlideVelocity(int foot) const {
   const int geom = foot_geoms_[foot];
   mjtNum vel[6];  // [angular; linear] at the sphere's centre, world axes

@@ -553,6 +553,7 @@ void TrotStack::writeTracking(control::TrackingDiagnostics& t) const {
     t.foot_ref_pos_m[f] = foot_ref_[f].pos_m;
     t.scheduled_touchdown[f] = scheduled_touchdown_[f];
     t.touchdown_event[f] = touchdown_event_[f];
+    t.ground_normal[f] = plan::normalOfGradient(foot_ground_[f].gradient);
   }
 }
 

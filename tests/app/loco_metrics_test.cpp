@@ -310,6 +310,30 @@ TEST(LocoMetricsTest, ProgressClimbAndTouchdownEventsOfACourse) {
   EXPECT_EQ(m["extended_swings"].get<long>(), 1);
 }
 
+TEST(LocoMetricsTest, TheNormalErrorIsTheLargestAngleUnderAStanceFootOnTheGround) {
+  // FL's estimate is 0.3 rad off a 20 deg ramp's normal while it stands on it; FR's is 0.5 off
+  // but FR is in its swing, HL's 0.6 off but HL is off the ground: only FL's counts.
+  LocoMetrics metrics(kDt_s, settings());
+  const Eigen::Vector3d ramp(-std::sin(0.349), 0.0, std::cos(0.349));
+  const auto tilted = [&](double rad) {
+    return Eigen::Vector3d(Eigen::AngleAxisd(rad, Eigen::Vector3d::UnitY()) * ramp);
+  };
+  for (long k = 0; k < 100; ++k) {
+    LocoTickInput in = trottingTick(k);
+    in.stance = {true, false, true, true};
+    in.foot_contact = {true, true, false, true};
+    in.ground_normal = {ramp, ramp, ramp, ramp};
+    in.ground_normal_est = {tilted(k == 50 ? 0.3 : 0.1), tilted(0.5), tilted(0.6), ramp};
+    const LocoTick& tick = metrics.update(in);
+    EXPECT_NEAR(tick.ground_normal_err_rad[0], k == 50 ? 0.3 : 0.1, 1e-9);
+    EXPECT_EQ(tick.ground_normal_err_rad[1], 0.0);
+    EXPECT_EQ(tick.ground_normal_err_rad[2], 0.0);
+  }
+  Metrics m;
+  metrics.write(m);
+  EXPECT_NEAR(m["terrain_normal_err_max_rad"].get<double>(), 0.3, 1e-9);
+}
+
 TEST(LocoMetricsTest, EveryKeyWrittenIsInTheCatalogue) {
   LocoMetrics metrics(kDt_s, settings());
   for (long k = 0; k < 2000; ++k) {
@@ -319,7 +343,7 @@ TEST(LocoMetricsTest, EveryKeyWrittenIsInTheCatalogue) {
   }
   Metrics m;
   metrics.write(m);
-  EXPECT_EQ(m.size(), 20u);
+  EXPECT_EQ(m.size(), 21u);
   for (const auto& [key, value] : m.items()) {
     const MetricInfo* info = findMetric(key);
     ASSERT_NE(info, nullptr) << key;

@@ -1,6 +1,8 @@
 // Closed-loop and bookkeeping tests of the simulation loop.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 #include "quadarm/model/robot_model.h"
 #include "quadarm/sim/simulation.h"
 #include "quadarm/wbc/stand_controller.h"
@@ -107,6 +109,29 @@ TEST(SimulationTest, TerrainHeightFollowsTheSlope) {
   const double h1 = sim.terrainHeightBelow(Eigen::Vector3d(1.3, 0, 3));
   const double h2 = sim.terrainHeightBelow(Eigen::Vector3d(1.5, 0, 3));
   EXPECT_NEAR((h2 - h1) / 0.2, std::tan(20.0 * M_PI / 180.0), 1e-6);
+}
+
+TEST(SimulationTest, FootGroundNormalIsTheRampsUnderFeetStandingOnIt) {
+  // The standing robot turned rigidly nose-up by 20 deg and set on the up ramp (its feet 1 mm
+  // into it): every foot reads the ramp's normal, (-sin 20, 0, cos 20); lifted clear, zero.
+  Simulation sim(kModels + "/scenes/slope20.xml", SimConfig{});
+  const double a = 20.0 * M_PI / 180.0;
+  model::VectorQ q = robot().standPose();
+  const Eigen::Quaterniond tilt(Eigen::AngleAxisd(-a, Eigen::Vector3d::UnitY()));
+  const Eigen::Quaterniond base(q[3], q[4], q[5], q[6]);
+  const Eigen::Quaterniond turned = tilt * base;
+  const Eigen::Vector3d ramp_normal(-std::sin(a), 0.0, std::cos(a));
+  q.head<3>() = tilt * Eigen::Vector3d(q.head<3>()) +
+                Eigen::Vector3d(1.55, 0.0, 0.55 * std::tan(a)) - 0.001 * ramp_normal;
+  q.segment<4>(3) << turned.w(), turned.x(), turned.y(), turned.z();
+  sim.reset(q, model::VectorV::Zero());
+  for (int f = 0; f < control::kNumFeet; ++f) {
+    ASSERT_TRUE(sim.footInContact(f)) << "foot " << f;
+    EXPECT_NEAR((sim.footGroundNormal(f) - ramp_normal).norm(), 0.0, 1e-6) << "foot " << f;
+  }
+  q[2] += 0.3;
+  sim.reset(q, model::VectorV::Zero());
+  for (int f = 0; f < control::kNumFeet; ++f) EXPECT_EQ(sim.footGroundNormal(f).norm(), 0.0);
 }
 
 }  // namespace

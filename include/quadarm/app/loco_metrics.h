@@ -74,7 +74,11 @@ struct LocoTickInput {
   std::array<int, control::kNumFeet> touchdown_event{};    // TrackingDiagnostics::touchdown_event
   std::array<bool, control::kNumFeet> foot_contact{};      // the foot touches the ground (physics)
   std::array<double, control::kNumFeet> foot_slide_m_s{};  // |sliding velocity| of its contact
-  bool standing = false;                                   // its gait was "Standing" (loco only)
+  // The terrain's normal under each foot (physics; zero off the ground) and the controller's
+  // estimate of it (TrackingDiagnostics::ground_normal; zero when it has none).
+  std::array<Eigen::Vector3d, control::kNumFeet> ground_normal{};
+  std::array<Eigen::Vector3d, control::kNumFeet> ground_normal_est{};
+  bool standing = false;     // its gait was "Standing" (loco only)
   bool hand_target = false;  // the arm followed a hand target, "world" or "heading" (loco only)
   Eigen::Vector3d ee_target_m = Eigen::Vector3d::Zero();  // the tracking's ee_ref_pos_m
   Eigen::Vector3d ee_sim_m = Eigen::Vector3d::Zero();     // the simulated hand (SimHand)
@@ -91,6 +95,9 @@ struct LocoTick {
   // (the metrics count it only where the arm follows a hand target); 0 outside loco.
   Eigen::Vector3d ee_sim_m = Eigen::Vector3d::Zero();
   double ee_dev_m = 0.0;
+  // The angle between each stance foot's true and estimated ground normals while it touches the
+  // ground (rad); 0 otherwise.
+  std::array<double, control::kNumFeet> ground_normal_err_rad{};
 };
 
 // Reads one tick's inputs: the base from `state` (what the controller saw), contacts and sliding
@@ -145,6 +152,7 @@ class LocoMetrics {
   // The course: the base's start, its furthest x beyond it and its largest height gain.
   Eigen::Vector3d base_start_m_ = Eigen::Vector3d::Zero();
   double progress_x_m_ = 0.0, climb_z_m_ = 0.0;
+  double normal_err_max_rad_ = 0.0;
   long sensed_early_touchdowns_ = 0, extended_swings_ = 0;
 
   std::vector<Eigen::Vector3d> window_;  // heading-frame [vx, vy, yaw rate], a ring

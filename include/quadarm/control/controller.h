@@ -85,6 +85,9 @@ struct TrackingDiagnostics {
   // 0 nothing, 1 an early touchdown ended the swing, 2 no contact at the scheduled touchdown:
   // the swing is extended down, 3 an extended swing touched down (or reached its depth).
   std::array<int, kNumFeet> touchdown_event{};
+  // Each foot's estimated ground normal (unit, world; zero when the stack has none): the blind
+  // trot's per-foot ground (docs/wbc.md, "Blind terrain").
+  std::array<Eigen::Vector3d, kNumFeet> ground_normal{};
   // What the arm follows while in this mode (static storage): "joints" (held at its angles;
   // ee_ref_* is then the hand's measured pose), "world" (a world-fixed hand target, the chicken
   // head) or "heading" (a target carried in the base's heading frame). ee_ref_* holds the

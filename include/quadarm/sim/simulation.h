@@ -79,6 +79,9 @@ class Simulation {
   // Horizontal sliding velocity of the foot's material point at the bottom of its sphere (world,
   // m/s): centre velocity + w x (-r z). A foot that rolls as the shank turns does not slide.
   Eigen::Vector2d footSlideVelocity(int foot) const;
+  // The terrain's unit normal under the foot (world, pointing up: MuJoCo's contact frame of its
+  // contacts with the terrain, averaged), or zero when it touches nothing.
+  Eigen::Vector3d footGroundNormal(int foot) const;
   // The smallest friction coefficient of any terrain geom (what the controller's mu may not
   // exceed: terrain geoms have priority, so contacts take their friction).
   double terrainFrictionMin() const;
