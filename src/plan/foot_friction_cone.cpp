@@ -7,11 +7,6 @@
 
 namespace quadarm::plan {
 
-Eigen::Vector2d clampedGradient(const Eigen::Vector2d& g, double max_rad) {
-  const double max_norm = std::tan(max_rad);
-  return g.norm() > max_norm ? Eigen::Vector2d(g * (max_norm / g.norm())) : g;
-}
-
 FootFrictionCone footFrictionCone(const Eigen::Vector2d& previous_gradient,
                                   const Eigen::Vector2d& chord, double mu, double narrow_max_rad) {
   const Eigen::Vector2d far = clampedGradient(2.0 * chord - previous_gradient, std::atan(mu));

@@ -9,6 +9,12 @@
 
 namespace quadarm::plan {
 
+Eigen::Vector2d clampedGradient(const Eigen::Vector2d& gradient, double max_rad) {
+  const double max_norm = std::tan(max_rad);
+  return gradient.norm() > max_norm ? Eigen::Vector2d(gradient * (max_norm / gradient.norm()))
+                                    : gradient;
+}
+
 TerrainEstimate::TerrainEstimate(const TerrainParams& params) : params_(params) {
   if (params.footholds < 3 || params.footholds > kMaxFootholds) {
     detail::failParam("TerrainParams.footholds", "an integer in [3, 16]", params.footholds);
@@ -49,9 +55,7 @@ void TerrainEstimate::refit() {
     AtA += d.head<2>() * d.head<2>().transpose();
     Atz += d.head<2>() * d.z();
   }
-  gradient_ = AtA.ldlt().solve(Atz);
-  const double max_gradient = std::tan(params_.slope_max_rad);
-  if (gradient_.norm() > max_gradient) gradient_ *= max_gradient / gradient_.norm();
+  gradient_ = clampedGradient(AtA.ldlt().solve(Atz), params_.slope_max_rad);
   a_ = mean.z() - gradient_.dot(mean.head<2>());
   max_residual_m_ = 0.0;
   for (int i = 0; i < count_; ++i) {

@@ -67,9 +67,9 @@ void updateFrictionTask(const Contacts& contacts, const FrictionParams& params, 
   task.D.setZero();
   task.f.setZero();
   const double scale = 1.0 / params.f_max_N;  // rows in fractions of the full normal force
+  const int facets = params.facets == kMaxFrictionFacets ? kMaxFrictionFacets : 4;
   for (int f = 0; f < kNumFeet; ++f) {
     if (!contacts.stance[f]) continue;  // swing: zero rows; the force is pinned by equalities
-    const int facets = params.facets == kMaxFrictionFacets ? kMaxFrictionFacets : 4;
     const double slope =
         inscribedFacetSlope(params.mu * std::clamp(contacts.mu_scale[f], 1e-3, 1.0), facets);
     const int row = kFrictionRowsPerFoot * f;
@@ -255,9 +255,9 @@ void updateBaseSafeSetTask(const model::RobotDynamics& dyn, const model::VectorV
     ground += dyn.foot_pos_m[f];
     ++stance;
   }
-  const Eigen::Vector3d& axis = params.height_axis;
   // No stance foot (a fuzzed or airborne state): the height above the world's origin.
   if (stance > 0) ground /= stance;
+  const Eigen::Vector3d& axis = params.height_axis;
   const double z = axis.dot(dyn.base_pos_m - ground);
   const double zd = axis.dot(v.head<3>());
   task.D.block<1, 3>(0, 0) = axis.transpose();

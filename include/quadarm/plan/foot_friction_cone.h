@@ -22,7 +22,4 @@ struct FootFrictionCone {
 FootFrictionCone footFrictionCone(const Eigen::Vector2d& previous_gradient,
                                   const Eigen::Vector2d& chord, double mu, double narrow_max_rad);
 
-// g scaled back, if it is steeper, to the inclination max_rad.
-Eigen::Vector2d clampedGradient(const Eigen::Vector2d& g, double max_rad);
-
 }  // namespace quadarm::plan

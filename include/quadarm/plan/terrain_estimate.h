@@ -22,6 +22,9 @@ inline Eigen::Vector3d normalOfGradient(const Eigen::Vector2d& gradient) {
   return Eigen::Vector3d(-gradient.x(), -gradient.y(), 1.0).normalized();
 }
 
+// A gradient scaled back, if it is steeper, to the inclination max_rad.
+Eigen::Vector2d clampedGradient(const Eigen::Vector2d& gradient, double max_rad);
+
 struct TerrainParams {
   int footholds = 8;              // fitted over the last this many touchdowns (2 of each foot)
   double fit_tolerance_m = 0.02;  // planar() while every foothold is within this of the plane

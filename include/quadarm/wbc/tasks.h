@@ -152,7 +152,7 @@ void updateContactTask(const model::RobotDynamics& dyn, const model::VectorV& v,
                        const Contacts& contacts, double velocity_gain_1_s, qp::Task& task);
 // Friction polygons with normal-force bounds, kFrictionRowsPerFoot rows per stance foot (rows
 // divided by f_max_N):
-//   f_min <= n.f <= f_max * force_max_scale,  |t_i.f| <= (mu / sqrt 2) n.f.
+//   f_min <= n.f <= f_max * force_max_scale,  t_k.f <= mu cos(pi / N) n.f for N facets.
 // A swing foot's rows are zero (0 <= 0): its force is pinned by updateSwingForceTask instead.
 void updateFrictionTask(const Contacts& contacts, const FrictionParams& params, qp::Task& task);
 // Swing feet carry no force: lambda_f = 0 as 3 equality rows per swing foot, zero rows for stance

@@ -35,9 +35,9 @@ struct TrotConfig : CoreConfig {
   // a ramp mid-swing came down at 0.6 m/s), and a recovery step's foot slides; without the gain
   // the rows keep that velocity and the stance legs chase it (trot_soak seed 4's worst stance
   // slip was 6.3 cm at 0 and 2.2 cm at 50/s; 0 in manipulation, where it raised the soak's joint
-  // limit counters). Its friction polygon has eight facets (FrictionParams). Its friction
-  // coefficient is 0.45 (manipulation's 0.4; both under every
-  // scene's terrain, checked when a scenario runs): trotting up 20 deg at 0.4, no stance foot's
+  // limit counters). Its friction polygon has eight facets (FrictionParams), and its friction
+  // coefficient is 0.45 (manipulation's 0.4; both under every scene's terrain, checked when a
+  // scenario runs): trotting up 20 deg at 0.4, no stance foot's
   // cone left room for the forward push of the steps' second halves (0.4 is 21.8 deg about a
   // normal 20 deg off the vertical), and the climb stopped at the ramp's foot.
   TrotConfig();
