@@ -58,7 +58,7 @@ void CsvLog::writeHeader() {
     for (int j = 0; j < control::kNumJoints; ++j)
       out << ',' << groups[g] << model.jointName(j) << units[g];
   }
-  out << ",tick_us,joint_speed_over,joint_pos_over,torque_step_max_frac";
+  out << ",tick_us,joint_speed_over,joint_pos_over,push_window,torque_step_max_frac";
   if (tracking_) {
     // The measured base position is already in q's columns (base_x_m ...): only its rotation here.
     for (const char* frame : {"ee_ref", "ee", "base_ref", "base"}) {
@@ -122,7 +122,7 @@ void CsvLog::write(const control::RobotState& state, const control::JointCommand
     for (int j = 0; j < control::kNumJoints; ++j) out << ',' << (*c)[j];
   }
   out << ',' << tick_us << ',' << limits.joint_speed_over << ',' << limits.joint_pos_over << ','
-      << limits.torque_step_max_frac;
+      << limits.push_window << ',' << limits.torque_step_max_frac;
   if (tracking_ && tracking != nullptr) {
     const auto position = [&](const Eigen::Vector3d& p) {
       out << ',' << p.x() << ',' << p.y() << ',' << p.z();

@@ -45,6 +45,7 @@ const LimitTick& LimitMetrics::update(const sim::Simulation& sim, const control:
     }
   }
   const bool pushed = inPushWindow(state.t_s);
+  tick_.push_window = pushed;
   if (tick_.joint_speed_over) ++(pushed ? speed_over_push_ticks_ : speed_over_ticks_);
   if (tick_.joint_pos_over) ++(pushed ? pos_over_push_ticks_ : pos_over_ticks_);
 

@@ -28,6 +28,7 @@ namespace quadarm::app {
 struct LimitTick {
   bool joint_speed_over = false;
   bool joint_pos_over = false;
+  bool push_window = false;           // within push_window_s of a push's start: counted apart
   double torque_step_max_frac = 0.0;  // largest |tau - tau_prev| / tau_max of any joint
 };
 
