@@ -39,14 +39,38 @@ double EeGovernor::speedScaleFor(const EeGovernorInput& in) const {
   // Weighted least-norm rates x = W J^T (J W J^T)^-1 t with W = diag(limit^2): the rates that
   // produce the twist using each degree of freedom in proportion to its limit. The twist is then
   // scaled so that the largest |x_i| / limit_i is speed_margin.
-  Eigen::Matrix<double, 12, 1> limit;
-  limit.head<3>().setConstant(limits_.torso_speed_m_s);
-  limit.segment<3>(3).setConstant(limits_.torso_rate_rad_s);
-  limit.tail<6>() = in.arm_speed_limit_rad_s;
-  const Eigen::Matrix<double, 12, 1> w = limit.cwiseProduct(limit);
-  const Eigen::Matrix<double, 6, 12> JW = in.J * w.asDiagonal();
-  const Eigen::Matrix<double, 6, 6> G = JW * in.J.transpose();
-  const Eigen::Matrix<double, 12, 1> x = JW.transpose() * G.ldlt().solve(in.twist_cmd);
+  Eigen::Matrix<double, 12, 1> nominal;
+  nominal.head<3>().setConstant(limits_.torso_speed_m_s);
+  nominal.segment<3>(3).setConstant(limits_.torso_rate_rad_s);
+  nominal.tail<6>() = in.arm_speed_limit_rad_s;
+  // A rate's limit on the side it points to: no more than it can brake from within the room left
+  // there. A floor keeps the weights positive (a coordinate at its bound then adds a negligible
+  // share, and a twist only it could give is refused through its usage).
+  const auto sideLimit = [&](int i, double x_i) {
+    const bool linear = i < 3, torso = i < 6;
+    const double margin = linear  ? limits_.torso_room_margin_m
+                          : torso ? limits_.torso_room_margin_rad
+                                  : limits_.arm_room_margin_rad;
+    const double acc = linear  ? limits_.torso_acc_m_s2
+                       : torso ? limits_.torso_alpha_rad_s2
+                               : limits_.arm_acc_rad_s2;
+    const double room = (x_i >= 0.0 ? in.room_pos[i] : in.room_neg[i]) - margin;
+    const double cap = std::sqrt(2.0 * acc * std::max(0.0, room));
+    return std::clamp(cap, 1e-3 * nominal[i], nominal[i]);
+  };
+  const auto leastNorm = [&](const Eigen::Matrix<double, 12, 1>& limit) {
+    const Eigen::Matrix<double, 12, 1> w = limit.cwiseProduct(limit);
+    const Eigen::Matrix<double, 6, 12> JW = in.J * w.asDiagonal();
+    const Eigen::Matrix<double, 6, 6> G = JW * in.J.transpose();
+    return Eigen::Matrix<double, 12, 1>(JW.transpose() * G.ldlt().solve(in.twist_cmd));
+  };
+  // The side each coordinate moves to comes from the nominal solution; the rates are then solved
+  // again with the capped limits, and judged against the limit of the side they now take.
+  Eigen::Matrix<double, 12, 1> limit = nominal;
+  Eigen::Matrix<double, 12, 1> x = leastNorm(limit);
+  for (int i = 0; i < 12; ++i) limit[i] = sideLimit(i, x[i]);
+  x = leastNorm(limit);
+  for (int i = 0; i < 12; ++i) limit[i] = std::min(limit[i], sideLimit(i, x[i]));
   const double usage = x.cwiseQuotient(limit).cwiseAbs().maxCoeff();
   if (!std::isfinite(usage)) return 0.0;
   return usage <= limits_.speed_margin ? 1.0 : limits_.speed_margin / usage;

@@ -94,6 +94,16 @@ void ManipulationStack::updateLevels(const TickContext& tick, std::span<qp::Task
   governor_in_.ee_pos_m = dyn.ee_pos_m;
   governor_in_.ee_R = dyn.ee_R;
   governor_in_.frozen = tick.in_fallback;
+  const SafeSetRoom room = baseSafeSetRoom(dyn, tick.contacts, safe_set_);
+  governor_in_.room_neg.head<L::kBaseDofs>() = room.neg;
+  governor_in_.room_pos.head<L::kBaseDofs>() = room.pos;
+  for (int i = 0; i < kNumArmJoints; ++i) {
+    const model::JointLimits& lim = model_.limits(kFirstArmJoint + i);
+    if (!lim.position_limited) continue;  // continuous joints keep infinite room
+    const double q = tick.q[7 + kFirstArmJoint + i];
+    governor_in_.room_neg[L::kBaseDofs + i] = std::max(0.0, q - lim.q_min_rad);
+    governor_in_.room_pos[L::kBaseDofs + i] = std::max(0.0, lim.q_max_rad - q);
+  }
   governor_.update(governor_in_, tick.dt_s);
 
   ee_ref_.pos_m = governor_.pos_m();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Geometry>
 
@@ -177,16 +178,23 @@ void updateJointLimitTask(const model::RobotModel& model, const model::VectorQ& 
 SelfCollisionParams armSelfCollisionParams(const model::RobotModel& model) {
   const mjModel& m = model.mj();
   SelfCollisionParams p;
-  const int trunk_geom = mj_name2id(&m, mjOBJ_GEOM, "trunk");
-  if (trunk_geom < 0) throw model::ModelError(model.path() + ": geom 'trunk' not found");
-  p.trunk_half_extent_m = Eigen::Vector3d(m.geom_size + 3 * trunk_geom);
-  const char* bodies[kSelfCollisionRows] = {"arm_link3", "arm_link5", "arm_hand"};
-  const double radii_m[kSelfCollisionRows] = {0.04, 0.033, 0.045};  // housing, wrist, palm
+  // Along the links' capsules of models/quadarm.xml: arm_link2's runs 0.38 m along its -y,
+  // arm_link3's from the elbow to arm_link4's origin at (0, 0.2073, -0.0114).
+  struct Guard {
+    const char* body;
+    Eigen::Vector3d local_m;
+    double radius_m;
+  };
+  const Guard guards[kSelfCollisionRows] = {
+      {"arm_link2", {0.0, -0.20, 0.0}, 0.035},    {"arm_link3", {0.0, 0.0, 0.0}, 0.04},
+      {"arm_link3", {0.0, 0.104, -0.0057}, 0.03}, {"arm_link4", {0.0, 0.0, 0.0}, 0.033},
+      {"arm_link5", {0.0, 0.0, 0.0}, 0.033},      {"arm_hand", {0.0, 0.0, 0.0}, 0.045}};
   for (int i = 0; i < kSelfCollisionRows; ++i) {
-    p.points[i].body = mj_name2id(&m, mjOBJ_BODY, bodies[i]);
+    p.points[i].body = mj_name2id(&m, mjOBJ_BODY, guards[i].body);
     if (p.points[i].body < 0)
-      throw model::ModelError(model.path() + ": body '" + bodies[i] + "' not found");
-    p.points[i].radius_m = radii_m[i];
+      throw model::ModelError(model.path() + ": body '" + guards[i].body + "' not found");
+    p.points[i].local_m = guards[i].local_m;
+    p.points[i].radius_m = guards[i].radius_m;
   }
   return p;
 }
@@ -202,10 +210,11 @@ void updateSelfCollisionTask(const model::RobotDynamics& dyn, const model::Vecto
   const double k = 2.0 / (T * T);
   for (int i = 0; i < kSelfCollisionRows; ++i) {
     const ArmPointGuard& g = params.points[i];
-    const Eigen::Vector3d p_world(d.xpos + 3 * g.body);
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> body_R(d.xmat +
+                                                                                9 * g.body);
+    const Eigen::Vector3d p_world = Eigen::Vector3d(d.xpos + 3 * g.body) + body_R * g.local_m;
     const Eigen::Vector3d p = dyn.base_R.transpose() * (p_world - dyn.base_pos_m);  // base frame
-    const Eigen::Vector3d closest =
-        p.cwiseMax(-params.trunk_half_extent_m).cwiseMin(params.trunk_half_extent_m);
+    const Eigen::Vector3d closest = p.cwiseMax(params.box_min_m).cwiseMin(params.box_max_m);
     const Eigen::Vector3d away = p - closest;
     const double gap = away.norm() - g.radius_m;
     if (gap > params.activation_m || away.norm() < 1e-9) continue;  // far away (or inside)
@@ -290,6 +299,20 @@ void updateBaseSafeSetTask(const model::RobotDynamics& dyn, const model::VectorV
     task.f[2 + 2 * axis] = k * (params.tilt_max_rad - predicted);
     task.D.block<1, 3>(3 + 2 * axis, 3) = -row;
     task.f[3 + 2 * axis] = k * (params.tilt_max_rad + predicted);
+    if (params.tilt_rate_max_rad_s > 0.0) {
+      const double Tr = params.rate_lookahead_s;
+      task.D.block<1, 3>(12 + 2 * axis, 3) = row;
+      task.f[12 + 2 * axis] = (params.tilt_rate_max_rad_s - rate) / Tr;
+      task.D.block<1, 3>(13 + 2 * axis, 3) = -row;
+      task.f[13 + 2 * axis] = (params.tilt_rate_max_rad_s + rate) / Tr;
+    }
+  }
+  if (params.height_rate_max_m_s > 0.0) {
+    const double Tr = params.rate_lookahead_s;
+    task.D.block<1, 3>(16, 0) = axis.transpose();
+    task.f[16] = (params.height_rate_max_m_s - zd) / Tr;
+    task.D.block<1, 3>(17, 0) = -axis.transpose();
+    task.f[17] = (params.height_rate_max_m_s + zd) / Tr;
   }
 
   // Yaw band: yaw = atan2(R10, R00), its rate and acceleration the world z of w and wdot (the
@@ -323,6 +346,79 @@ void updateBaseSafeSetTask(const model::RobotDynamics& dyn, const model::VectorV
     task.f[row] =
         k * (n.dot(p + pd * T - a) - params.com_margin_m) + inv_m * n.dot(dyn.Adot_G_v.head<2>());
   }
+}
+
+SafeSetRoom baseSafeSetRoom(const model::RobotDynamics& dyn, const Contacts& contacts,
+                            const SafeSetParams& params) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  SafeSetRoom room{Eigen::Matrix<double, 6, 1>::Constant(kInf),
+                   Eigen::Matrix<double, 6, 1>::Constant(kInf)};
+  // The room along a unit direction u of a band lo <= c.x <= hi whose value is c.x now: the
+  // distance to the face u moves toward.
+  const auto along = [](double value, double rate_per_unit, double lo, double hi) {
+    if (rate_per_unit > 1e-9) return std::max(0.0, (hi - value) / rate_per_unit);
+    if (rate_per_unit < -1e-9) return std::max(0.0, (value - lo) / -rate_per_unit);
+    return kInf;
+  };
+  Eigen::Vector3d ground = Eigen::Vector3d::Zero();
+  int stance = 0;
+  for (int f = 0; f < kNumFeet; ++f) {
+    if (!contacts.stance[f]) continue;
+    ground += dyn.foot_pos_m[f];
+    ++stance;
+  }
+  if (stance > 0) ground /= stance;
+  // Height, as the safe set measures it, moved by the base's world linear coordinates.
+  const Eigen::Vector3d& axis = params.height_axis;
+  const double z = axis.dot(dyn.base_pos_m - ground);
+  for (int i = 0; i < 3; ++i) {
+    room.pos[i] = along(z, axis[i], params.height_min_m, params.height_max_m);
+    room.neg[i] = along(z, -axis[i], params.height_min_m, params.height_max_m);
+  }
+  // Tilts about world x and y (as in updateBaseSafeSetTask), turned by a rotation about the base's
+  // own x or y axis at the rates of its rate rows.
+  const Eigen::Vector3d z_b = dyn.base_R.col(2);
+  const double theta[2] = {std::asin(std::clamp(-z_b.y(), -1.0, 1.0)),
+                           std::asin(std::clamp(z_b.x(), -1.0, 1.0))};
+  const double center[2] = {params.tilt_center_x_rad, params.tilt_center_y_rad};
+  const Eigen::RowVector3d rate_row[2] = {
+      Eigen::RowVector3d(z_b.z(), 0.0, -z_b.x()) / std::max(0.1, std::cos(theta[0])),
+      Eigen::RowVector3d(0.0, z_b.z(), -z_b.y()) / std::max(0.1, std::cos(theta[1]))};
+  for (int j = 0; j < 2; ++j) {
+    const Eigen::Vector3d w_world = dyn.base_R.col(j);  // a unit rate about the base's axis j
+    room.pos[3 + j] = room.neg[3 + j] = kInf;
+    for (int a = 0; a < 2; ++a) {
+      const double rate = rate_row[a].dot(w_world);
+      const double lo = center[a] - params.tilt_max_rad, hi = center[a] + params.tilt_max_rad;
+      room.pos[3 + j] = std::min(room.pos[3 + j], along(theta[a], rate, lo, hi));
+      room.neg[3 + j] = std::min(room.neg[3 + j], along(theta[a], -rate, lo, hi));
+    }
+  }
+  if (params.yaw_max_rad > 0.0) {
+    const double yaw = std::atan2(dyn.base_R(1, 0), dyn.base_R(0, 0));
+    const double off = std::remainder(yaw - params.yaw_center_rad, 2.0 * M_PI);
+    const double rate = dyn.base_R(2, 2);  // world z of a unit rate about the base's z
+    room.pos[5] = along(off, rate, -params.yaw_max_rad, params.yaw_max_rad);
+    room.neg[5] = along(off, -rate, -params.yaw_max_rad, params.yaw_max_rad);
+  }
+  // The CoM inside the support polygon of four stance feet, less the margin.
+  if (stance < kNumFeet) return room;
+  constexpr int kCcw[kNumFeet] = {0, 2, 3, 1};
+  const Eigen::Vector2d p = dyn.com_pos_m.head<2>();
+  for (int i = 0; i < 2; ++i) {
+    room.pos[i] = room.neg[i] = kInf;
+    for (int e = 0; e < kNumFeet; ++e) {
+      const Eigen::Vector2d a = dyn.foot_pos_m[kCcw[e]].head<2>();
+      const Eigen::Vector2d b = dyn.foot_pos_m[kCcw[(e + 1) % kNumFeet]].head<2>();
+      const Eigen::Vector2d d = (b - a).normalized();
+      const Eigen::Vector2d n(-d.y(), d.x());  // inward
+      const double inside = n.dot(p - a) - params.com_margin_m;
+      // Moving along +e_i changes n.(p - a) at n_i per metre; the edge is met where it is 0.
+      room.pos[i] = std::min(room.pos[i], along(-inside, -n[i], -kInf, 0.0));
+      room.neg[i] = std::min(room.neg[i], along(-inside, n[i], -kInf, 0.0));
+    }
+  }
+  return room;
 }
 
 void updateEndEffectorTask(const model::RobotDynamics& dyn, const model::VectorV& v,

@@ -66,6 +66,47 @@ TEST(EeGovernorTest, SpeedIsScaledToTheJointLimitsOfTheLeastNormRates) {
   }
 }
 
+TEST(EeGovernorTest, AShareIsCappedByTheRoomLeftOnItsSide) {
+  // Only the torso's linear z (column 2) and the arm's joint 3 (column 8) move the hand in z:
+  // J's z row is [0 0 1 0 ... 0 | 0 0 2 0 0 0], the other rows as the fixture's. A z twist's
+  // least-norm rates are then known in closed form, x = W J^T (J W J^T)^-1 t, so the governed
+  // speed that each room allows can be computed by hand.
+  const auto governedZ = [](double torso_room_up_m, double joint_room_up_rad) {
+    Fixture f;
+    f.in.J.row(2).setZero();
+    f.in.J(2, 2) = 1.0;
+    f.in.J(2, 8) = 2.0;
+    f.in.room_pos[2] = torso_room_up_m;
+    f.in.room_pos[8] = joint_room_up_rad;
+    f.in.twist_cmd << 0.0, 0.0, 1.0, 0.0, 0.0, 0.0;  // far beyond the limits: always scaled
+    f.gov.update(f.in, kDt);
+    return f.gov.speedScale() * f.in.twist_cmd[2];
+  };
+  const EeGovernorLimits lim;
+  // The z twist t_z is made by x_2 = l2^2 t_z / g and x_8 = 2 l8^2 t_z / g, g = l2^2 + 4 l8^2,
+  // scaled until the larger of |x_i| / l_i is the margin: t_z = margin g / max(l2, 2 l8).
+  const auto expected = [&](double l2, double l8) {
+    const double g = l2 * l2 + 4.0 * l8 * l8;
+    return lim.speed_margin * g / std::max(l2, 2.0 * l8);
+  };
+  const double l2 = lim.torso_speed_m_s, l8 = 0.6;  // the fixture's arm limit
+  // Unbounded rooms: the nominal limits.
+  EXPECT_NEAR(governedZ(1.0, 10.0), expected(l2, l8), 1e-9);
+  // The torso at its bound: its share vanishes (its limit floored at 1e-3 of the nominal).
+  EXPECT_NEAR(governedZ(0.0, 10.0), expected(1e-3 * l2, l8), 1e-9);
+  // The joint at its stop: the torso alone is left.
+  EXPECT_NEAR(governedZ(1.0, 0.0), expected(l2, 1e-3 * l8), 1e-9);
+  // Part of the way: a share of sqrt(2 a (d - margin)).
+  const double d = lim.torso_room_margin_m + 0.004;  // sqrt(2 0.5 0.004) = 0.063 < 0.1
+  EXPECT_NEAR(governedZ(d, 10.0), expected(std::sqrt(2.0 * lim.torso_acc_m_s2 * 0.004), l8), 1e-9);
+  // A room on the other side changes nothing.
+  Fixture f;
+  f.in.room_neg.setZero();
+  f.in.twist_cmd << 0.0, 0.0, 0.05, 0.0, 0.0, 0.0;
+  f.gov.update(f.in, kDt);
+  EXPECT_EQ(f.gov.speedScale(), 1.0);
+}
+
 TEST(EeGovernorTest, AJoystickStepBecomesARampWithinTheAccelerationLimit) {
   Fixture f;
   f.in.twist_cmd << 0.05, 0.0, 0.0, 0.0, 0.0, 0.1;

@@ -478,5 +478,167 @@ TEST(SafeSetTaskTest, YawBandRowsBoundTheYawAcrossPlusMinusPi) {
   EXPECT_NEAR(task.D.row(11).dot(y), -1.0, 1e-9);
 }
 
+TEST(SafeSetTaskTest, RateRowsBoundTheTiltRatesAndTheHeightRate) {
+  // The tilted, yawing trunk of the test above, also sinking at 0.3 m/s: the rate rows read the
+  // tilts' rates from finite differences of the rotation, and the height's from v; their
+  // acceleration columns are the band rows' own. Off by default: zero rows.
+  model::RobotDynamics dyn(robot());
+  model::VectorQ q = robot().standPose();
+  const Eigen::Quaterniond quat(Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()) *
+                                Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()) *
+                                Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY()));
+  q.segment<4>(3) << quat.w(), quat.x(), quat.y(), quat.z();
+  model::VectorV v = model::VectorV::Zero();
+  const Eigen::Vector3d w_base(0.1, -0.2, 2.0);
+  v.segment<3>(3) = w_base;
+  v[2] = -0.3;
+  dyn.update(q, v);
+  qp::Task off = makeTask("safe_set", 0, kSafeSetRows);
+  updateBaseSafeSetTask(dyn, v, Contacts{}, SafeSetParams{}, off);
+  EXPECT_EQ(off.D.bottomRows<6>().cwiseAbs().sum(), 0.0);
+  EXPECT_EQ(off.f.tail<6>().cwiseAbs().sum(), 0.0);
+
+  SafeSetParams params;
+  params.tilt_rate_max_rad_s = 0.4;
+  params.height_rate_max_m_s = 0.25;
+  qp::Task task = makeTask("safe_set", 0, kSafeSetRows);
+  updateBaseSafeSetTask(dyn, v, Contacts{}, params, task);
+  const Eigen::Matrix3d R = quat.toRotationMatrix();
+  const double h = 1e-6;
+  const Eigen::Vector3d w_world = R * w_base;
+  const auto turned = [&](double t) {
+    return worldTilts(Eigen::AngleAxisd(w_world.norm() * t, w_world.normalized()) * R);
+  };
+  const Eigen::Vector2d rate = (turned(h) - turned(-h)) / (2 * h);
+  const double Tr = params.rate_lookahead_s;
+  for (int axis = 0; axis < 2; ++axis) {
+    EXPECT_NEAR(task.f[12 + 2 * axis], (0.4 - rate[axis]) / Tr, 1e-5) << "axis " << axis;
+    EXPECT_NEAR(task.f[13 + 2 * axis], (0.4 + rate[axis]) / Tr, 1e-5) << "axis " << axis;
+    EXPECT_TRUE(task.D.row(12 + 2 * axis).isApprox(task.D.row(2 + 2 * axis), 1e-12));
+    EXPECT_TRUE(task.D.row(13 + 2 * axis).isApprox(-task.D.row(2 + 2 * axis), 1e-12));
+  }
+  // Sinking at 0.3 m/s, past the 0.25 allowed: the height may accelerate upward by up to
+  // 0.55 / Tr, and must by at least 0.05 / Tr.
+  EXPECT_NEAR(task.f[16], (0.25 + 0.3) / Tr, 1e-12);
+  EXPECT_NEAR(task.f[17], (0.25 - 0.3) / Tr, 1e-12);
+  EXPECT_LT(task.f[17], 0.0);
+}
+
+TEST(SafeSetTaskTest, TheRoomAlongEachBaseCoordinateIsWhereItsBandsAreMet) {
+  // The room the safe set leaves along each of the base's coordinates, checked through the safe
+  // set's own look-ahead rows: a base velocity of room / T along that coordinate (joints still)
+  // makes the tightest of its band rows exactly 0, and none negative. A trunk rolled, pitched and
+  // yawed, high, its CoM offset, and a yaw band.
+  model::RobotDynamics dyn(robot());
+  model::VectorQ q = robot().standPose();
+  const Eigen::Quaterniond quat(Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitZ()) *
+                                Eigen::AngleAxisd(0.10, Eigen::Vector3d::UnitX()) *
+                                Eigen::AngleAxisd(-0.15, Eigen::Vector3d::UnitY()));
+  q.segment<4>(3) << quat.w(), quat.x(), quat.y(), quat.z();
+  dyn.update(q, model::VectorV::Zero());
+  Contacts contacts;
+  contacts.stance.fill(true);
+  SafeSetParams params;
+  params.yaw_max_rad = 0.35;
+  params.yaw_center_rad = 0.05;
+  params.com_margin_m = 0.05;
+  const SafeSetRoom room = baseSafeSetRoom(dyn, contacts, params);
+  const double T = params.lookahead_s;
+  // The rows each coordinate moves: height for linear z, tilt and yaw for angular, the CoM rows
+  // for linear x and y (for the CoM moving with the whole robot the Adot v term vanishes).
+  const auto rowsOf = [](int i) -> std::pair<int, int> {
+    if (i < 2) return {6, 4};
+    if (i == 2) return {0, 2};
+    if (i < 5) return {2, 4};
+    return {10, 2};
+  };
+  int finite = 0;
+  for (int i = 0; i < 6; ++i) {
+    for (const double side : {-1.0, 1.0}) {
+      const double r = side > 0 ? room.pos[i] : room.neg[i];
+      if (!std::isfinite(r)) continue;
+      ++finite;
+      EXPECT_GT(r, 0.0) << "coordinate " << i;
+      model::VectorV v = model::VectorV::Zero();
+      v[i] = side * r / T;
+      dyn.update(q, v);
+      qp::Task task = makeTask("safe_set", 0, kSafeSetRows);
+      updateBaseSafeSetTask(dyn, v, contacts, params, task);
+      const auto [first, count] = rowsOf(i);
+      const double k = 2.0 / (T * T);
+      const double tightest = task.f.segment(first, count).minCoeff() / k;
+      EXPECT_NEAR(tightest, 0.0, 1e-9) << "coordinate " << i << " side " << side;
+    }
+  }
+  EXPECT_EQ(finite, 12);  // four stance feet and a yaw band: every coordinate is bounded
+  // Beyond a band there is no room toward it.
+  params.height_max_m = 0.30;
+  dyn.update(q, model::VectorV::Zero());
+  EXPECT_EQ(baseSafeSetRoom(dyn, contacts, params).pos[2], 0.0);
+}
+
+TEST(SelfCollisionTaskTest, RowsGiveEachGuardsGapAndItsRateFromTheJointsAlone) {
+  // Random configurations whose arm brings a guard near the body box, moving with random base and
+  // joint velocities. Oracle: the guard's gap to the box from MuJoCo's kinematics at q, and its
+  // rate from finite differences along q(t) = q + v t (mj_integratePos): the box moves with the
+  // trunk, so the rows' base columns are zero and the joints' columns alone give the rate.
+  const mjModel& m = robot().mj();
+  model::MjDataPtr d = model::makeData(&m);
+  model::RobotDynamics dyn(robot());
+  const SelfCollisionParams params = armSelfCollisionParams(robot());
+  const double T = params.lookahead_s, k = 2.0 / (T * T), scale = 1.0 / (k * params.margin_m);
+  const auto gapAt = [&](const model::VectorQ& q, int i) {
+    mju_copy(d->qpos, q.data(), control::kNq);
+    mj_kinematics(&m, d.get());
+    const ArmPointGuard& g = params.points[i];
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> body_R(d->xmat +
+                                                                                9 * g.body);
+    const Eigen::Vector3d p_world = Eigen::Vector3d(d->xpos + 3 * g.body) + body_R * g.local_m;
+    const int trunk = robot().trunkBody();
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> base_R(d->xmat +
+                                                                                9 * trunk);
+    const Eigen::Vector3d p = base_R.transpose() * (p_world - Eigen::Vector3d(d->xpos + 3 * trunk));
+    const Eigen::Vector3d c = p.cwiseMax(params.box_min_m).cwiseMin(params.box_max_m);
+    return (p - c).norm() - g.radius_m;
+  };
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> j2(0.9, 5.4), j3(0.4, 5.9), any(-3.0, 3.0);
+  int checked = 0, far = 0;
+  qp::Task task = makeTask("self_collision", 0, kSelfCollisionRows);
+  for (int c = 0; c < 4000 && checked < 30; ++c) {
+    model::VectorQ q = test::randomConfiguration(robot(), rng);
+    const int arm = 7 + control::kFirstArmJoint;
+    q[arm] = any(rng);
+    q[arm + 1] = j2(rng);
+    q[arm + 2] = j3(rng);
+    const model::VectorV v = test::randomVelocity(rng);
+    dyn.update(q, v);
+    updateSelfCollisionTask(dyn, v, params, task);
+    for (int i = 0; i < kSelfCollisionRows; ++i) {
+      const double gap = gapAt(q, i);
+      if (gap > params.activation_m) {  // far away: no row
+        ++far;
+        EXPECT_EQ(task.D.row(i).cwiseAbs().sum(), 0.0);
+        continue;
+      }
+      if (gap < 0.0) continue;  // inside the box: the random arm passes through the trunk
+      ++checked;
+      const double h = 1e-6;
+      model::VectorQ q_plus = q, q_minus = q;
+      mj_integratePos(&m, q_plus.data(), v.data(), h);
+      mj_integratePos(&m, q_minus.data(), v.data(), -h);
+      const double rate = (gapAt(q_plus, i) - gapAt(q_minus, i)) / (2.0 * h);
+      const Eigen::Matrix<double, 1, L::kNumVdot> row = -task.D.row(i).head<L::kNumVdot>() / scale;
+      EXPECT_EQ(row.head<L::kBaseDofs>().cwiseAbs().sum(), 0.0);
+      EXPECT_NEAR(row.dot(v), rate, 1e-6 * (1.0 + std::abs(rate))) << "guard " << i;
+      // f = (gap + rate T - margin) / margin.
+      EXPECT_NEAR(task.f[i] * params.margin_m, gap + rate * T - params.margin_m, 1e-6)
+          << "guard " << i;
+    }
+  }
+  EXPECT_GE(checked, 30);
+  EXPECT_GT(far, 30);
+}
+
 }  // namespace
 }  // namespace quadarm::wbc

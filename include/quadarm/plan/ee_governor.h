@@ -6,7 +6,13 @@
 //      by the weighted least-norm solution over the arm's joints and the torso's six degrees of
 //      freedom at the current configuration, are within `speed_margin` of their limits. Near a
 //      singular arm the arm's share costs more and the reference slows down instead of asking for
-//      unbounded accelerations;
+//      unbounded accelerations. Each share is also capped by the room left on the side it would
+//      move to, at sqrt(2 a d): the torso's inside its safe set, an arm joint's to its position
+//      limit. A torso at the edge of its height or tilt band, or a joint at its stop, gives no
+//      share there, and what the rest cannot do is refused. Before, the governor promised hand
+//      speeds that only a joint at its stop or the torso could give; the torso met its band,
+//      and the hand's task then took the trunk's tilt (manip_soak seed 2 pitched at 0.9 rad/s
+//      and drove the shoulder 66 % past its speed limit);
 //   2. acceleration: the reference velocity moves toward that twist by at most acc_max dt
 //      (linear) and alpha_max dt (angular) per tick, so a joystick step becomes a ramp;
 //   3. reachable set: the reference stays inside a box around where manipulation began, above a
@@ -26,6 +32,7 @@
 // changed (linear in m, angular in rad). Nothing accumulates beyond that: when the operator lets go
 // or reverses, the reference only has its own velocity to brake, at most acc_max.
 #include <array>
+#include <limits>
 
 #include <Eigen/Core>
 
@@ -48,6 +55,14 @@ struct EeGovernorLimits {
   double speed_margin = 0.8;      // fraction of each joint's speed limit the reference uses
   double torso_speed_m_s = 0.10;  // the torso's share: its "speed limit" per axis
   double torso_rate_rad_s = 0.15;
+  // The braking that bounds each share by its room (EeGovernorInput::room_*): a rate toward a
+  // bound d away is at most sqrt(2 a (d - margin)).
+  double torso_acc_m_s2 = 0.5;
+  double torso_alpha_rad_s2 = 1.5;
+  double torso_room_margin_m = 0.01;
+  double torso_room_margin_rad = 0.03;
+  double arm_acc_rad_s2 = 2.0;
+  double arm_room_margin_rad = 0.02;
   double max_tracking_error_m = 0.03;    // the reference does not run further ahead than this
   double max_tracking_error_rad = 0.10;  // nor turn further ahead of the measured orientation
   double hand_radius_m = 0.06;           // the hand's size around the EE point, for the keep-outs
@@ -68,6 +83,14 @@ struct EeGovernorInput {
   Eigen::Vector3d ee_pos_m = Eigen::Vector3d::Zero();  // measured
   Eigen::Matrix3d ee_R = Eigen::Matrix3d::Identity();  // measured
   bool frozen = false;                                 // the controller is in its fallback
+  // The room left along each of x's twelve coordinates (the columns of J), toward the negative
+  // and the positive side (infinity: no bound): for the torso the room inside its safe set
+  // (linear world m, angular base frame rad; wbc::baseSafeSetRoom), for the arm the distance to
+  // its joints' position limits (rad).
+  Eigen::Matrix<double, 12, 1> room_neg =
+      Eigen::Matrix<double, 12, 1>::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Matrix<double, 12, 1> room_pos =
+      Eigen::Matrix<double, 12, 1>::Constant(std::numeric_limits<double>::infinity());
 };
 
 class EeGovernor {

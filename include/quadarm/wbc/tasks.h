@@ -28,8 +28,8 @@ inline constexpr int kTorqueLimitRows = 2 * control::kNumJoints;                
 inline constexpr int kJointLimitRows = 2 * control::kNumJoints;                 // 36
 inline constexpr int kSwingForceRows = 3 * control::kNumFeet;                   // 12
 inline constexpr int kPoseRows = 6;
-// Height 2, tilt 4, CoM in the support polygon 4, yaw band 2.
-inline constexpr int kSafeSetRows = 12;
+// Height 2, tilt 4, CoM in the support polygon 4, yaw band 2, tilt rates 4, height rate 2.
+inline constexpr int kSafeSetRows = 18;
 
 // Rows of different units meet in one level only after scaling, so that no choice of units
 // decides what gives way inside a level (docs/wbc.md, "Scaling"): each inequality row is divided
@@ -82,28 +82,35 @@ struct JointLimitParams {
   }
 };
 
-// The arm's links kept off the trunk: points of the arm (the elbow and the wrist, with the radius
-// of the link around them) stay at least `margin_m` from the trunk's box, by a look-ahead bound
-// on their acceleration along the direction away from the box's closest point (base frame).
-// A point further than `activation_m` from the box has a zero row. The hand itself is kept away by
-// the reference governor's keep-out boxes. 2 rows (m/s^2).
-inline constexpr int kSelfCollisionRows = 3;
+// The arm's links kept off the robot's body: points along the arm (each with the radius of the
+// link around it) stay at least `margin_m` from a box fixed to the trunk, by a look-ahead bound on
+// their acceleration along the direction away from the box's closest point (base frame). A point
+// further than `activation_m` from the box has a zero row. The box holds the trunk, the hips and
+// the thighs' upper part: a folded arm laid its forearm (arm_link4) on the trunk in manip_soak
+// seed 5 and its elbow on a hind hip in seed 3, with only the trunk's own box and three points
+// guarded. The hand's end-effector point is kept away by the reference governor's keep-out boxes
+// too. One row per point (in margins).
+inline constexpr int kSelfCollisionRows = 6;
 struct ArmPointGuard {
-  int body = -1;           // the arm body whose origin is guarded
-  double radius_m = 0.04;  // of the link around it
+  int body = -1;                                      // the arm body the point is fixed to
+  Eigen::Vector3d local_m = Eigen::Vector3d::Zero();  // in that body's frame
+  double radius_m = 0.04;                             // of the link around it
 };
 struct SelfCollisionParams {
   double margin_m = 0.03;
   double activation_m = 0.15;
   double lookahead_s = 0.06;
-  Eigen::Vector3d trunk_half_extent_m{0.3235, 0.075, 0.056};  // the trunk box, base frame
+  // Base frame: the trunk box (0.3235 x 0.075 x 0.056 half extents) grown to the hips (at x
+  // +-0.24, their housings to |y| 0.12) and the thighs (to |y| 0.155, reaching 0.25 m below).
+  Eigen::Vector3d box_min_m{-0.34, -0.16, -0.25};
+  Eigen::Vector3d box_max_m{0.34, 0.16, 0.056};
   std::array<ArmPointGuard, kSelfCollisionRows> points{};
 };
-// The elbow (arm_link3 housing), wrist (arm_link5) and hand (arm_hand, where link 6 meets the
-// palm) guards, and the trunk box, from the model. The hand's: trotting with a hand target held
-// low in front of the trunk, the trunk's sway brought the palm and link 6 onto it
-// (locomanip_soak seed 4, 1100 ticks), past the governor's keep-out, which guards the hand's
-// end-effector point only.
+// The guards along the arm, from the model: the upper arm's middle, the elbow (arm_link3
+// housing), the forearm's middle, the wrist's two joints (arm_link4, arm_link5) and the hand
+// (arm_hand, where link 6 meets the palm). The hand's: trotting with a hand target held low in
+// front of the trunk, the trunk's sway brought the palm and link 6 onto it (locomanip_soak seed
+// 4, 1100 ticks), past the governor's keep-out, which guards the end-effector point only.
 SelfCollisionParams armSelfCollisionParams(const model::RobotModel& model);
 void updateSelfCollisionTask(const model::RobotDynamics& dyn, const model::VectorV& v,
                              const SelfCollisionParams& params, qp::Task& task);
@@ -197,9 +204,29 @@ struct SafeSetParams {
   // floor reads the same (measured vertically it reads 1 / cos(20 deg) = 6 % higher, and the band's
   // top pulled it down, hard enough to unload its feet).
   Eigen::Vector3d height_axis = Eigen::Vector3d::UnitZ();
+  // Rate bands (0: none): |d tilt / dt| about world x and y (rad/s) and |d height / dt| (m/s),
+  // reached within rate_lookahead_s. The position bands alone let the trunk race toward them: in
+  // manipulation the hand's task took the trunk's pitch at 0.9 rad/s once the arm could not
+  // follow its reference, and the sudden stop at the tilt band drove the shoulder 66 % past its
+  // speed limit (manip_soak seed 2).
+  double tilt_rate_max_rad_s = 0.0;
+  double height_rate_max_m_s = 0.0;
+  double rate_lookahead_s = 0.05;
 };
 void updateBaseSafeSetTask(const model::RobotDynamics& dyn, const model::VectorV& v,
                            const Contacts& contacts, const SafeSetParams& params, qp::Task& task);
+// The room left inside that safe set along each of the base's six coordinates in v (linear
+// world m, angular base frame rad), toward the negative and the positive side; +infinity where the
+// set has no bound (x and y on fewer than four stance feet, yaw without a band), 0 where the base
+// is already at or past one. x and y are the CoM's distance to the support polygon less its margin,
+// along that axis (the CoM taken to move with the base); the tilts' room about the base's x and y
+// axes is the tightest of the two world tilt bands along the direction that rotation turns them.
+struct SafeSetRoom {
+  Eigen::Matrix<double, 6, 1> neg;
+  Eigen::Matrix<double, 6, 1> pos;
+};
+SafeSetRoom baseSafeSetRoom(const model::RobotDynamics& dyn, const Contacts& contacts,
+                            const SafeSetParams& params);
 // End-effector pose (17, 19): [J_e, 0] y = xdd_cmd - Jdot_e v. 6 rows. The angular rows are
 // multiplied by kEeAngularScale_m, so a rad/s^2 of the hand's rotation weighs like the linear
 // acceleration of a point that far from the hand's centre (the fingertips). `extra_acc` is added
