@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "quadarm/model/singular_band.h"
+
 namespace quadarm::wbc {
 
 using control::kFirstArmJoint;
@@ -97,12 +99,27 @@ void ManipulationStack::updateLevels(const TickContext& tick, std::span<qp::Task
   const SafeSetRoom room = baseSafeSetRoom(dyn, tick.contacts, safe_set_);
   governor_in_.room_neg.head<L::kBaseDofs>() = room.neg;
   governor_in_.room_pos.head<L::kBaseDofs>() = room.pos;
+  // An arm joint's room: to its position limits and, for the elbow, to the stretch band the
+  // joint-limit level keeps it out of (model/singular_band.h): an elbow held at the band's edge
+  // gives the hand no more reach, however far its range goes on, and the torso must take all of
+  // it (manip_soak seed 4 rolled its trunk to 0.35 rad that way). The wrist's band is left out:
+  // at it the other wrist joints turn the hand on, and capping it slowed the reach for the ground
+  // (9 cm of manip_reach_ground's 0.9 m refused).
+  constexpr int kElbow = kFirstArmJoint + 2;
   for (int i = 0; i < kNumArmJoints; ++i) {
-    const model::JointLimits& lim = model_.limits(kFirstArmJoint + i);
-    if (!lim.position_limited) continue;  // continuous joints keep infinite room
-    const double q = tick.q[7 + kFirstArmJoint + i];
-    governor_in_.room_neg[L::kBaseDofs + i] = std::max(0.0, q - lim.q_min_rad);
-    governor_in_.room_pos[L::kBaseDofs + i] = std::max(0.0, lim.q_max_rad - q);
+    const int joint = kFirstArmJoint + i;
+    const model::JointLimits& lim = model_.limits(joint);
+    const double q = tick.q[7 + joint];
+    model::JointInterval free;
+    if (lim.position_limited) free = {lim.q_min_rad, lim.q_max_rad};
+    for (const model::SingularBand& band : model::kArmSingularBands) {
+      if (band.joint != joint || joint != kElbow) continue;
+      const model::JointInterval side = model::bandSide(band, q);
+      free.min_rad = std::max(free.min_rad, side.min_rad);
+      free.max_rad = std::min(free.max_rad, side.max_rad);
+    }
+    governor_in_.room_neg[L::kBaseDofs + i] = std::max(0.0, q - free.min_rad);
+    governor_in_.room_pos[L::kBaseDofs + i] = std::max(0.0, free.max_rad - q);
   }
   governor_.update(governor_in_, tick.dt_s);
 

@@ -314,6 +314,15 @@ void updateBaseSafeSetTask(const model::RobotDynamics& dyn, const model::VectorV
     task.D.block<1, 3>(17, 0) = -axis.transpose();
     task.f[17] = (params.height_rate_max_m_s + zd) / Tr;
   }
+  if (params.yaw_rate_max_rad_s > 0.0) {
+    const double Tr = params.rate_lookahead_s;
+    const double yaw_rate = (dyn.base_R * v.segment<3>(3)).z();
+    const Eigen::RowVector3d row = dyn.base_R.row(2);
+    task.D.block<1, 3>(18, 3) = row;
+    task.f[18] = (params.yaw_rate_max_rad_s - yaw_rate) / Tr;
+    task.D.block<1, 3>(19, 3) = -row;
+    task.f[19] = (params.yaw_rate_max_rad_s + yaw_rate) / Tr;
+  }
 
   // Yaw band: yaw = atan2(R10, R00), its rate and acceleration the world z of w and wdot (the
   // tilts are bounded, and a tilted trunk's yaw rate differs from w_z by a fraction of them).

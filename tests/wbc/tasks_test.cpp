@@ -495,12 +495,13 @@ TEST(SafeSetTaskTest, RateRowsBoundTheTiltRatesAndTheHeightRate) {
   dyn.update(q, v);
   qp::Task off = makeTask("safe_set", 0, kSafeSetRows);
   updateBaseSafeSetTask(dyn, v, Contacts{}, SafeSetParams{}, off);
-  EXPECT_EQ(off.D.bottomRows<6>().cwiseAbs().sum(), 0.0);
-  EXPECT_EQ(off.f.tail<6>().cwiseAbs().sum(), 0.0);
+  EXPECT_EQ(off.D.bottomRows<8>().cwiseAbs().sum(), 0.0);
+  EXPECT_EQ(off.f.tail<8>().cwiseAbs().sum(), 0.0);
 
   SafeSetParams params;
   params.tilt_rate_max_rad_s = 0.4;
   params.height_rate_max_m_s = 0.25;
+  params.yaw_rate_max_rad_s = 0.5;
   qp::Task task = makeTask("safe_set", 0, kSafeSetRows);
   updateBaseSafeSetTask(dyn, v, Contacts{}, params, task);
   const Eigen::Matrix3d R = quat.toRotationMatrix();
@@ -522,6 +523,21 @@ TEST(SafeSetTaskTest, RateRowsBoundTheTiltRatesAndTheHeightRate) {
   EXPECT_NEAR(task.f[16], (0.25 + 0.3) / Tr, 1e-12);
   EXPECT_NEAR(task.f[17], (0.25 - 0.3) / Tr, 1e-12);
   EXPECT_LT(task.f[17], 0.0);
+  // The yaw's rate: the world z of the trunk's rate (finite differences of its heading), and the
+  // world z of wdot.
+  const auto heading = [&](double t) {
+    const Eigen::Matrix3d Rt = Eigen::AngleAxisd(w_world.norm() * t, w_world.normalized()) * R;
+    return std::atan2(Rt(1, 0), Rt(0, 0));
+  };
+  const double yaw_rate = (heading(h) - heading(-h)) / (2 * h);
+  // A tilted trunk's heading rate differs from w_world.z by a fraction of the tilt: the rows use
+  // the latter, within 10 % here.
+  EXPECT_NEAR(task.f[18], (0.5 - w_world.z()) / Tr, 1e-9);
+  EXPECT_NEAR(w_world.z(), yaw_rate, 0.1 * std::abs(yaw_rate));
+  VectorY y = VectorY::Zero();
+  y.segment<3>(3) = R.transpose() * Eigen::Vector3d::UnitZ();  // wdot about world z
+  EXPECT_NEAR(task.D.row(18).dot(y), 1.0, 1e-12);
+  EXPECT_NEAR(task.D.row(19).dot(y), -1.0, 1e-12);
 }
 
 TEST(SafeSetTaskTest, TheRoomAlongEachBaseCoordinateIsWhereItsBandsAreMet) {

@@ -29,11 +29,14 @@ struct ManipulationConfig : CoreConfig {
   double ee_integral_max_m_s2 = 30.0;  // the integral term's largest linear acceleration
   double ee_integral_max_rad_s2 = 30.0;
   double ee_integral_leak_s = 5.0;  // the integral decays with this time constant
-  // The trunk's yaw stays within 0.35 rad of where manipulation began, and it tilts at up to
-  // 0.4 rad/s and rises or sinks at up to 0.25 m/s (tasks.h, SafeSetParams): the torso adapts
-  // at about twice the share the governor plans for it (ee_limits' torso speeds), not faster.
-  SafeSetParams safe_set{
-      .yaw_max_rad = 0.35, .tilt_rate_max_rad_s = 0.4, .height_rate_max_m_s = 0.25};
+  // The trunk's yaw stays within 0.35 rad of where manipulation began, it tilts and yaws at up
+  // to 0.4 rad/s, and it rises or sinks at up to 0.25 m/s (tasks.h, SafeSetParams): the torso
+  // adapts at two to three times the share the governor plans for it (ee_limits' torso speeds),
+  // not faster.
+  SafeSetParams safe_set{.yaw_max_rad = 0.35,
+                         .tilt_rate_max_rad_s = 0.4,
+                         .height_rate_max_m_s = 0.25,
+                         .yaw_rate_max_rad_s = 0.4};
   plan::EeGovernorLimits ee_limits;
 };
 

@@ -28,8 +28,9 @@ inline constexpr int kTorqueLimitRows = 2 * control::kNumJoints;                
 inline constexpr int kJointLimitRows = 2 * control::kNumJoints;                 // 36
 inline constexpr int kSwingForceRows = 3 * control::kNumFeet;                   // 12
 inline constexpr int kPoseRows = 6;
-// Height 2, tilt 4, CoM in the support polygon 4, yaw band 2, tilt rates 4, height rate 2.
-inline constexpr int kSafeSetRows = 18;
+// Height 2, tilt 4, CoM in the support polygon 4, yaw band 2, tilt rates 4, height rate 2, yaw
+// rate 2.
+inline constexpr int kSafeSetRows = 20;
 
 // Rows of different units meet in one level only after scaling, so that no choice of units
 // decides what gives way inside a level (docs/wbc.md, "Scaling"): each inequality row is divided
@@ -209,8 +210,12 @@ struct SafeSetParams {
   // manipulation the hand's task took the trunk's pitch at 0.9 rad/s once the arm could not
   // follow its reference, and the sudden stop at the tilt band drove the shoulder 66 % past its
   // speed limit (manip_soak seed 2).
+  // The yaw's rate likewise (rad/s, world z): a trunk yawing at 0.6 rad/s stopped at its yaw band
+  // within 10 ms, and the arm's j1, turning the other way under the hand, ran 10 % past its
+  // speed limit (seed 2).
   double tilt_rate_max_rad_s = 0.0;
   double height_rate_max_m_s = 0.0;
+  double yaw_rate_max_rad_s = 0.0;
   double rate_lookahead_s = 0.05;
 };
 void updateBaseSafeSetTask(const model::RobotDynamics& dyn, const model::VectorV& v,
