@@ -415,7 +415,7 @@ SafeSetRoom baseSafeSetRoom(const model::RobotDynamics& dyn, const Contacts& con
   constexpr int kCcw[kNumFeet] = {0, 2, 3, 1};
   const Eigen::Vector2d p = dyn.com_pos_m.head<2>();
   for (int i = 0; i < 2; ++i) {
-    room.pos[i] = room.neg[i] = kInf;
+    // (Along a tilted height axis x and y already have a height room: the tighter one holds.)
     for (int e = 0; e < kNumFeet; ++e) {
       const Eigen::Vector2d a = dyn.foot_pos_m[kCcw[e]].head<2>();
       const Eigen::Vector2d b = dyn.foot_pos_m[kCcw[(e + 1) % kNumFeet]].head<2>();

@@ -530,10 +530,11 @@ TEST(SafeSetTaskTest, RateRowsBoundTheTiltRatesAndTheHeightRate) {
     return std::atan2(Rt(1, 0), Rt(0, 0));
   };
   const double yaw_rate = (heading(h) - heading(-h)) / (2 * h);
-  // A tilted trunk's heading rate differs from w_world.z by a fraction of the tilt: the rows use
-  // the latter, within 10 % here.
-  EXPECT_NEAR(task.f[18], (0.5 - w_world.z()) / Tr, 1e-9);
-  EXPECT_NEAR(w_world.z(), yaw_rate, 0.1 * std::abs(yaw_rate));
+  // A tilted trunk's heading rate differs from the world z of its rate by a fraction of the tilt
+  // (the rows read the latter): within 10 % here.
+  EXPECT_NEAR(task.f[18] * Tr, 0.5 - yaw_rate, 0.1 * std::abs(yaw_rate));
+  EXPECT_NEAR(task.f[19] * Tr, 0.5 + yaw_rate, 0.1 * std::abs(yaw_rate));
+  EXPECT_GT(std::abs(yaw_rate), 1.0);  // turning fast enough for 10 % of it to tell rows apart
   VectorY y = VectorY::Zero();
   y.segment<3>(3) = R.transpose() * Eigen::Vector3d::UnitZ();  // wdot about world z
   EXPECT_NEAR(task.D.row(18).dot(y), 1.0, 1e-12);

@@ -7,8 +7,9 @@
 //      freedom at the current configuration, are within `speed_margin` of their limits. Near a
 //      singular arm the arm's share costs more and the reference slows down instead of asking for
 //      unbounded accelerations. Each share is also capped by the room left on the side it would
-//      move to, at sqrt(2 a d): the torso's inside its safe set, an arm joint's to its position
-//      limit. A torso at the edge of its height or tilt band, or a joint at its stop, gives no
+//      move to, at sqrt(2 a (d - margin)): the torso's inside its safe set, an arm joint's to
+//      its position limit (and the elbow's to its stretch band: wbc/manipulation_stack.cpp).
+//      A torso at the edge of its height or tilt band, or a joint at its stop, gives no
 //      share there, and what the rest cannot do is refused. Before, the governor promised hand
 //      speeds that only a joint at its stop or the torso could give; the torso met its band,
 //      and the hand's task then took the trunk's tilt (manip_soak seed 2 pitched at 0.9 rad/s
@@ -86,7 +87,7 @@ struct EeGovernorInput {
   // The room left along each of x's twelve coordinates (the columns of J), toward the negative
   // and the positive side (infinity: no bound): for the torso the room inside its safe set
   // (linear world m, angular base frame rad; wbc::baseSafeSetRoom), for the arm the distance to
-  // its joints' position limits (rad).
+  // what stops its joints (rad): their position limits, and for the elbow its stretch band.
   Eigen::Matrix<double, 12, 1> room_neg =
       Eigen::Matrix<double, 12, 1>::Constant(std::numeric_limits<double>::infinity());
   Eigen::Matrix<double, 12, 1> room_pos =

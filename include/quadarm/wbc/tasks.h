@@ -180,8 +180,9 @@ void updateJointLimitTask(const model::RobotModel& model, const model::VectorQ& 
 // The base's safe set in manipulation mode, as look-ahead bounds on accelerations (like the joint
 // limits): trunk height within a band, tilt (roll and pitch of the trunk's z axis) within a limit,
 // and the CoM's ground projection inside the stance feet's support polygon shrunk by a margin.
-// Rows: height 2 (scale 1 m/s^2), tilt 4 (1 rad/s^2), CoM 4 (1 m/s^2). Needs four stance feet;
-// with fewer the CoM rows are zero (the loco-manipulation stacks bring their own).
+// Rows: height 2 (scale 1 m/s^2), tilt 4 (1 rad/s^2), CoM 4 (1 m/s^2), yaw band 2, tilt rates 4,
+// height rate 2, yaw rate 2 (zero rows where a band is off). Needs four stance feet; with fewer
+// the CoM rows are zero (the loco-manipulation stacks bring their own).
 struct SafeSetParams {
   double height_min_m = 0.30;  // trunk origin above the mean stance-foot height
   double height_max_m = 0.47;
@@ -225,7 +226,9 @@ void updateBaseSafeSetTask(const model::RobotDynamics& dyn, const model::VectorV
 // set has no bound (x and y on fewer than four stance feet, yaw without a band), 0 where the base
 // is already at or past one. x and y are the CoM's distance to the support polygon less its margin,
 // along that axis (the CoM taken to move with the base); the tilts' room about the base's x and y
-// axes is the tightest of the two world tilt bands along the direction that rotation turns them.
+// axes is the tightest of the two world tilt bands along the direction that rotation turns them
+// (a tilted trunk's roll also turns its heading a little, and moves its CoM: neither is counted
+// there; the governor's margins and the safe set's own rows take that up).
 struct SafeSetRoom {
   Eigen::Matrix<double, 6, 1> neg;
   Eigen::Matrix<double, 6, 1> pos;
