@@ -249,6 +249,40 @@ void singularBandBounds(const std::vector<SingularBand>& bands, const model::Vec
   }
 }
 
+namespace {
+
+// The safe set's measures of the trunk, shared by its rows and its room: the height of the trunk
+// origin above the mean stance-foot contact point along the height axis (above the world's origin
+// with no stance foot: a fuzzed or airborne state), the tilts about world x and y, and the rows
+// that turn a world angular rate into the tilts' rates (see updateBaseSafeSetTask).
+struct TrunkMeasures {
+  int stance = 0;
+  double height_m = 0.0;
+  double theta[2] = {0.0, 0.0};
+  Eigen::RowVector3d rate_row[2];
+};
+
+TrunkMeasures measureTrunk(const model::RobotDynamics& dyn, const Contacts& contacts,
+                           const SafeSetParams& params) {
+  TrunkMeasures m;
+  Eigen::Vector3d ground = Eigen::Vector3d::Zero();
+  for (int f = 0; f < kNumFeet; ++f) {
+    if (!contacts.stance[f]) continue;
+    ground += dyn.foot_pos_m[f];
+    ++m.stance;
+  }
+  if (m.stance > 0) ground /= m.stance;
+  m.height_m = params.height_axis.dot(dyn.base_pos_m - ground);
+  const Eigen::Vector3d z_b = dyn.base_R.col(2);
+  m.theta[0] = std::asin(std::clamp(-z_b.y(), -1.0, 1.0));
+  m.theta[1] = std::asin(std::clamp(z_b.x(), -1.0, 1.0));
+  m.rate_row[0] = Eigen::RowVector3d(z_b.z(), 0.0, -z_b.x()) / std::max(0.1, std::cos(m.theta[0]));
+  m.rate_row[1] = Eigen::RowVector3d(0.0, z_b.z(), -z_b.y()) / std::max(0.1, std::cos(m.theta[1]));
+  return m;
+}
+
+}  // namespace
+
 void updateBaseSafeSetTask(const model::RobotDynamics& dyn, const model::VectorV& v,
                            const Contacts& contacts, const SafeSetParams& params, qp::Task& task) {
   task.D.setZero();
@@ -257,17 +291,10 @@ void updateBaseSafeSetTask(const model::RobotDynamics& dyn, const model::VectorV
   const double k = 2.0 / (T * T);  // x + xd T + xdd T^2 / 2 <= x_max  <=>  xdd <= k (...)
   // Height of the trunk origin above the mean stance-foot contact point, along the height axis
   // (v's linear part is the base's world velocity).
-  Eigen::Vector3d ground = Eigen::Vector3d::Zero();
-  int stance = 0;
-  for (int f = 0; f < kNumFeet; ++f) {
-    if (!contacts.stance[f]) continue;
-    ground += dyn.foot_pos_m[f];
-    ++stance;
-  }
-  // No stance foot (a fuzzed or airborne state): the height above the world's origin.
-  if (stance > 0) ground /= stance;
+  const TrunkMeasures trunk = measureTrunk(dyn, contacts, params);
+  const int stance = trunk.stance;
   const Eigen::Vector3d& axis = params.height_axis;
-  const double z = axis.dot(dyn.base_pos_m - ground);
+  const double z = trunk.height_m;
   const double zd = axis.dot(v.head<3>());
   task.D.block<1, 3>(0, 0) = axis.transpose();
   task.f[0] = k * (params.height_max_m - z - zd * T);
@@ -282,14 +309,10 @@ void updateBaseSafeSetTask(const model::RobotDynamics& dyn, const model::VectorV
   // version (the rates as w_x and w_y) missed the yaw term: a trunk tilted 0.35 rad and yawing
   // at 0.9 rad/s looked to be tilting back at 0.3 rad/s while it tilted on (manip_soak seed 3
   // passed its pitch limit with the level's slack at 0, and fell).
-  const Eigen::Vector3d z_b = dyn.base_R.col(2);
   const Eigen::Vector3d w_world = dyn.base_R * v.segment<3>(3);
-  const double theta[2] = {std::asin(std::clamp(-z_b.y(), -1.0, 1.0)),
-                           std::asin(std::clamp(z_b.x(), -1.0, 1.0))};
+  const double* theta = trunk.theta;
   const double center[2] = {params.tilt_center_x_rad, params.tilt_center_y_rad};
-  const Eigen::RowVector3d rate_row[2] = {
-      Eigen::RowVector3d(z_b.z(), 0.0, -z_b.x()) / std::max(0.1, std::cos(theta[0])),
-      Eigen::RowVector3d(0.0, z_b.z(), -z_b.y()) / std::max(0.1, std::cos(theta[1]))};
+  const Eigen::RowVector3d* rate_row = trunk.rate_row;
   for (int axis = 0; axis < 2; ++axis) {
     // The tilt's acceleration in the base-frame wdot of y (wdot_world = R wdot_base).
     const Eigen::RowVector3d row = rate_row[axis] * dyn.base_R;
@@ -369,30 +392,20 @@ SafeSetRoom baseSafeSetRoom(const model::RobotDynamics& dyn, const Contacts& con
     if (rate_per_unit < -1e-9) return std::max(0.0, (value - lo) / -rate_per_unit);
     return kInf;
   };
-  Eigen::Vector3d ground = Eigen::Vector3d::Zero();
-  int stance = 0;
-  for (int f = 0; f < kNumFeet; ++f) {
-    if (!contacts.stance[f]) continue;
-    ground += dyn.foot_pos_m[f];
-    ++stance;
-  }
-  if (stance > 0) ground /= stance;
+  const TrunkMeasures trunk = measureTrunk(dyn, contacts, params);
+  const int stance = trunk.stance;
   // Height, as the safe set measures it, moved by the base's world linear coordinates.
   const Eigen::Vector3d& axis = params.height_axis;
-  const double z = axis.dot(dyn.base_pos_m - ground);
+  const double z = trunk.height_m;
   for (int i = 0; i < 3; ++i) {
     room.pos[i] = along(z, axis[i], params.height_min_m, params.height_max_m);
     room.neg[i] = along(z, -axis[i], params.height_min_m, params.height_max_m);
   }
   // Tilts about world x and y (as in updateBaseSafeSetTask), turned by a rotation about the base's
   // own x or y axis at the rates of its rate rows.
-  const Eigen::Vector3d z_b = dyn.base_R.col(2);
-  const double theta[2] = {std::asin(std::clamp(-z_b.y(), -1.0, 1.0)),
-                           std::asin(std::clamp(z_b.x(), -1.0, 1.0))};
+  const double* theta = trunk.theta;
   const double center[2] = {params.tilt_center_x_rad, params.tilt_center_y_rad};
-  const Eigen::RowVector3d rate_row[2] = {
-      Eigen::RowVector3d(z_b.z(), 0.0, -z_b.x()) / std::max(0.1, std::cos(theta[0])),
-      Eigen::RowVector3d(0.0, z_b.z(), -z_b.y()) / std::max(0.1, std::cos(theta[1]))};
+  const Eigen::RowVector3d* rate_row = trunk.rate_row;
   for (int j = 0; j < 2; ++j) {
     const Eigen::Vector3d w_world = dyn.base_R.col(j);  // a unit rate about the base's axis j
     room.pos[3 + j] = room.neg[3 + j] = kInf;
