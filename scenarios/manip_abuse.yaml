@@ -32,4 +32,5 @@ expect:
   joint_pos_over_limit_ticks: {max: 0}
   joint_speed_over_limit_ticks: {max: 0}
   self_collision_ticks: {max: 0}
+  torque_chatter_ticks: {max: 0}
   ee_cmd_refused_max_m: {min: 0.1}   # most of the command is refused, and it says so

@@ -28,4 +28,5 @@ expect:
   joint_pos_over_limit_ticks: {max: 0}
   joint_speed_over_limit_ticks: {max: 0}
   self_collision_ticks: {max: 0}
+  torque_chatter_ticks: {max: 0}
   ee_cmd_refused_max_m: {min: 0.05}   # past the reach the governor refuses, and says so

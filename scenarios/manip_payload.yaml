@@ -30,3 +30,4 @@ expect:
   joint_speed_over_limit_ticks: {max: 0}
   self_collision_ticks: {max: 0}
   torque_chatter_ticks: {max: 0}
+  torque_step_bound_ticks: {max: 0}

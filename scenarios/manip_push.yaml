@@ -28,3 +28,4 @@ expect:
   joint_pos_over_limit_ticks: {max: 0}
   joint_speed_over_limit_ticks: {max: 0}
   self_collision_ticks: {max: 0}
+  torque_chatter_ticks: {max: 0}

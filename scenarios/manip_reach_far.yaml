@@ -29,8 +29,9 @@ expect:
   joint_pos_over_limit_ticks: {max: 0}
   joint_speed_over_limit_ticks: {max: 0}
   self_collision_ticks: {max: 0}
-  # Issue 8 asks for 0: near the arm's reach the hind feet unload and the unilateral contacts
-  # switching still give a few torque steps.
-  torque_chatter_ticks: {max: 30}
+  torque_chatter_ticks: {max: 0}
+  # Ticks where the torque slew-rate bound held a step (docs/wbc.md): where the solve's active
+  # set changes as the hind feet unload near the arm's reach. Measured 17.
+  torque_step_bound_ticks: {max: 100}
   foot_slip_path_m: {max: 0.01}
   ee_cmd_refused_max_m: {max: 0.001}

@@ -51,5 +51,6 @@ expect:
   joint_speed_over_limit_ticks: {max: 0}
   self_collision_ticks: {max: 0}
   torque_chatter_ticks: {max: 0}
+  torque_step_bound_ticks: {max: 0}
   foot_slip_path_m: {max: 0.005}
   ee_cmd_refused_max_m: {max: 0.001}

@@ -64,6 +64,8 @@ const std::vector<MetricInfo>& metricCatalogue() {
        "ticks where the controller's eq. (11) torque exceeded a motor limit before any clamp"},
       {"friction_violation_ticks", MetricType::Number,
        "ticks where a commanded stance force left the controller's friction polygon or bounds"},
+      {"torque_step_bound_ticks", MetricType::Number,
+       "ticks where the controller's torque slew-rate bound held a joint's torque step"},
       {"self_collision_ticks", MetricType::Number,
        "control periods in which the arm touched the trunk or a leg"},
       {"self_collision_first", MetricType::Text,

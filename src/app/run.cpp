@@ -241,6 +241,7 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
   m["mode_events_refused"] = cc.mode_events_refused;
   m["torque_saturated_ticks"] = cc.torque_saturated_ticks;
   m["friction_violation_ticks"] = cc.friction_violation_ticks;
+  m["torque_step_bound_ticks"] = cc.torque_step_bound_ticks;
   m["self_collision_ticks"] = sc.self_collision_ticks;
   m["self_collision_first"] = sc.self_collision_first;
   m["base_z_min_m"] = sc.base_z_min_m;

@@ -28,11 +28,17 @@ void clampNorm(double max, Eigen::Ref<Eigen::Vector3d> v) {
 // (ModeSupervisor) takes over its force distribution instead of stepping to its own.
 ManipulationConfig::ManipulationConfig() {
   regularisation.force_continuity = 0.98;
+  torque_step_max_frac = 0.09;
 }
 
 ManipulationStack::ManipulationStack(const model::RobotModel& model,
                                      const ManipulationConfig& config)
-    : model_(model), config_(config), governor_(config.ee_limits) {
+    : model_(model),
+      config_(config),
+      base_pose_(makeTask("base_pose", kPoseRows, 0)),
+      arm_damping_(makeTask("arm_acceleration_damping", control::kNumArmJoints, 0)),
+      governor_(config.ee_limits) {
+  updateArmAccelerationDampingTask(config.arm_acc_damping, arm_damping_);
   shoulder_body_ = mj_name2id(&model.mj(), mjOBJ_BODY, "arm_link2");
   if (shoulder_body_ < 0) throw model::ModelError(model.path() + ": body 'arm_link2' not found");
   for (int i = 0; i < kNumArmJoints; ++i) {
@@ -42,7 +48,7 @@ ManipulationStack::ManipulationStack(const model::RobotModel& model,
 
 std::vector<qp::Task> ManipulationStack::makeLevels() const {
   return {makeTask("safe_set", 0, kSafeSetRows), makeTask("end_effector", kPoseRows, 0),
-          makeTask("base_pose", kPoseRows, 0)};
+          makeTask("base_pose", 2 * kPoseRows, 0)};
 }
 
 void ManipulationStack::reset(const model::RobotDynamics& dyn, const model::VectorQ&) {
@@ -132,7 +138,8 @@ void ManipulationStack::updateLevels(const TickContext& tick, std::span<qp::Task
   updateBaseSafeSetTask(dyn, tick.v, tick.contacts, safe_set_, levels[kLevelSafeSet]);
   updateEndEffectorTask(dyn, tick.v, ee_ref_, config_.ee_gains, ee_integral_acc_,
                         levels[kLevelEndEffector]);
-  updateBasePoseTask(dyn, tick.v, base_ref_, config_.base_gains, levels[kLevelBase]);
+  updateBasePoseTask(dyn, tick.v, base_ref_, config_.base_gains, base_pose_);
+  copyRowsInto({&base_pose_, &arm_damping_}, levels[kLevelBase]);
   ee_pos_m_ = dyn.ee_pos_m;
   ee_R_ = dyn.ee_R;
   base_pos_m_ = dyn.base_pos_m;

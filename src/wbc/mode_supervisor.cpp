@@ -15,6 +15,7 @@ void add(control::ControllerCounters& sum, const control::ControllerCounters& c)
   sum.nonfinite_state_ticks += c.nonfinite_state_ticks;
   sum.torque_saturated_ticks += c.torque_saturated_ticks;
   sum.friction_violation_ticks += c.friction_violation_ticks;
+  sum.torque_step_bound_ticks += c.torque_step_bound_ticks;
 }
 
 }  // namespace
@@ -143,7 +144,7 @@ void ModeSupervisor::compute(const control::RobotState& state, const control::Op
       } else if (baseAtHome()) {
         add(before_reset_, trot_.counters());
         trot_.reset(state);
-        trot_.continueFrom(manipulation_.lastSolution());
+        trot_.continueFrom(manipulation_.lastSolution(), manipulation_.core().lastTorque());
         state_ = SupervisorState::Loco;
         standing_s_ = 0.0;
         ++switches_;
@@ -160,7 +161,7 @@ void ModeSupervisor::compute(const control::RobotState& state, const control::Op
         if (standing_s_ >= config_.stand_before_manipulation_s) {
           add(before_reset_, manipulation_.counters());
           manipulation_.reset(state);
-          manipulation_.continueFrom(trot_.lastSolution());
+          manipulation_.continueFrom(trot_.lastSolution(), trot_.core().lastTorque());
           state_ = SupervisorState::Manipulation;
           ++switches_;
         } else {

@@ -108,7 +108,9 @@ void updateSwingForceTask(const Contacts& contacts, qp::Task& task) {
   }
 }
 
-void updateTorqueLimitTask(const model::RobotDynamics& dyn, qp::Task& task) {
+void updateTorqueLimitTask(const model::RobotDynamics& dyn,
+                           const control::JointCommand::JointVector* tau_last, double step_max_frac,
+                           qp::Task& task) {
   // tau = S y + h_j with S = [M_j, -J_cj^T]; row j divided by tau_max_j.
   auto upper = task.D.topRows<kNumJoints>();
   upper.leftCols<L::kNumVdot>() = dyn.M.bottomRows<kNumJoints>();
@@ -119,9 +121,16 @@ void updateTorqueLimitTask(const model::RobotDynamics& dyn, qp::Task& task) {
   for (int j = 0; j < kNumJoints; ++j) {
     const double tau_max = model.limits(j).tau_max_Nm;
     const double h_j = dyn.h[L::kBaseDofs + j];
+    double tau_hi = tau_max, tau_lo = -tau_max;
+    if (tau_last != nullptr && step_max_frac > 0.0) {
+      const double step = step_max_frac * tau_max;
+      const double last = std::clamp((*tau_last)[j], -tau_max, tau_max);
+      tau_hi = std::min(tau_hi, last + step);
+      tau_lo = std::max(tau_lo, last - step);
+    }
     upper.row(j) /= tau_max;
-    task.f[j] = (tau_max - h_j) / tau_max;
-    task.f[kNumJoints + j] = (tau_max + h_j) / tau_max;
+    task.f[j] = (tau_hi - h_j) / tau_max;
+    task.f[kNumJoints + j] = (h_j - tau_lo) / tau_max;
   }
   task.D.bottomRows<kNumJoints>() = -task.D.topRows<kNumJoints>();
 }
@@ -481,6 +490,14 @@ void updateRegularisationTask(const RegularisationWeights& weights, const model:
     const double qdd =
         weights.posture_kp * (posture[7 + j] - q[7 + j]) - weights.posture_kd * v[L::kBaseDofs + j];
     task.b[L::jointVdot(j)] = weights.vdot * qdd;
+  }
+}
+
+void updateArmAccelerationDampingTask(double weight, qp::Task& task) {
+  task.A.setZero();
+  task.b.setZero();
+  for (int a = 0; a < control::kNumArmJoints; ++a) {
+    task.A(a, L::jointVdot(control::kFirstArmJoint + a)) = weight;
   }
 }
 

@@ -18,6 +18,8 @@ namespace {
 constexpr double kFrictionTolerance = 1e-6;
 // Relative tolerance on the torque limit before a torque counts as saturated.
 constexpr double kTorqueTolerance = 1e-6;
+// A torque step counts as held by the slew-rate bound when it is this close to the bound.
+constexpr double kStepBoundTolerance = 1e-6;
 
 }  // namespace
 
@@ -56,6 +58,7 @@ void WholeBodyCore::reset(const control::RobotState& state) {
   singularBandBounds(config_.singular_bands, q, config_.joint_limits);
   posture_ = q;
   have_solution_ = false;
+  have_tau_last_ = false;
   failures_in_a_row_ = 0;
   y_.setZero();
 }
@@ -64,7 +67,8 @@ void WholeBodyCore::buildCoreLevels(const model::VectorQ& q, const model::Vector
   updateDynamicsTask(dyn_, dynamics_);
   updateSwingForceTask(contacts_, swing_);
   updateFrictionTask(contacts_, config_.friction, friction_);
-  updateTorqueLimitTask(dyn_, torque_);
+  updateTorqueLimitTask(dyn_, have_tau_last_ ? &tau_last_ : nullptr, config_.torque_step_max_frac,
+                        torque_);
   copyRowsInto({&dynamics_, &swing_, &friction_, &torque_}, levels_[kLevelPhysics]);
   updateContactTask(dyn_, v, contacts_, config_.contact_velocity_gain_1_s, levels_[kLevelContacts]);
   updateJointLimitTask(model_, q, v, config_.joint_limits, joint_limits_);
@@ -91,13 +95,21 @@ void WholeBodyCore::torquesFrom(const VectorY& y, control::JointCommand& command
   for (int f = 0; f < kNumFeet; ++f) {
     tau -= dyn_.J_foot[f].rightCols<kNumJoints>().transpose() * L::force(y, f);
   }
-  bool saturated = false;
+  bool saturated = false, step_bound = false;
   for (int j = 0; j < kNumJoints; ++j) {
     const double limit = model_.limits(j).tau_max_Nm;
     if (!(std::abs(tau[j]) <= limit * (1.0 + kTorqueTolerance))) saturated = true;
     command.tau_ff_Nm[j] = std::isfinite(tau[j]) ? std::clamp(tau[j], -limit, limit) : 0.0;
+    if (have_tau_last_ && config_.torque_step_max_frac > 0.0 &&
+        std::abs(command.tau_ff_Nm[j] - tau_last_[j]) >=
+            config_.torque_step_max_frac * limit * (1.0 - kStepBoundTolerance)) {
+      step_bound = true;
+    }
   }
   if (saturated) ++counters_.torque_saturated_ticks;
+  if (step_bound) ++counters_.torque_step_bound_ticks;
+  tau_last_ = command.tau_ff_Nm;
+  have_tau_last_ = true;
   command.kp_Nm_rad.setZero();
   command.kd_Nm_s_rad.setZero();
   command.q_ref_rad.setZero();
@@ -170,6 +182,7 @@ void WholeBodyCore::compute(const control::RobotState& state, const control::Ope
       torquesFrom(y_, command);
     } else {
       dampToStand(state, command);
+      have_tau_last_ = false;  // the driver's PD makes the torque now
     }
   }
   if (friction_violated) ++counters_.friction_violation_ticks;

@@ -3,13 +3,18 @@
 // finite differences of the simulated motion.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <numbers>
 #include <random>
 #include <string>
 #include <utility>
 
 #include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <Eigen/SVD>
 
 #include "../model/test_configurations.h"
+#include "quadarm/qp/hqp.h"
 #include "quadarm/wbc/tasks.h"
 
 namespace quadarm::wbc {
@@ -68,7 +73,7 @@ TEST_F(TasksTest, TorqueLimitRowsAreEquationEightAgainstTheLimits) {
     const model::VectorQ q = test::randomConfiguration(robot(), rng);
     const model::VectorV v = test::randomVelocity(rng);
     dyn.update(q, v);
-    updateTorqueLimitTask(dyn, task);
+    updateTorqueLimitTask(dyn, nullptr, 0.0, task);
     const VectorY y = randomY(rng);
     // Eq. (8) directly: tau = M_j vdot + h_j - J_cj^T lambda.
     Eigen::Matrix<double, control::kNumJoints, 1> tau =
@@ -83,6 +88,110 @@ TEST_F(TasksTest, TorqueLimitRowsAreEquationEightAgainstTheLimits) {
       EXPECT_NEAR(slack[j] * limit, limit - tau[j], 1e-8 * std::max(1.0, std::abs(tau[j])));
       EXPECT_NEAR(slack[control::kNumJoints + j] * limit, limit + tau[j],
                   1e-8 * std::max(1.0, std::abs(tau[j])));
+    }
+  }
+}
+
+TEST_F(TasksTest, TorqueSlewBoundNarrowsEachBoxAroundTheLastTorqueAndNeverEmptiesIt) {
+  qp::Task task = makeTask("torque", 0, kTorqueLimitRows);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  constexpr double kStepFrac = 0.05;
+  for (int c = 0; c < 10; ++c) {
+    const model::VectorQ q = test::randomConfiguration(robot(), rng);
+    const model::VectorV v = test::randomVelocity(rng);
+    dyn.update(q, v);
+    control::JointCommand::JointVector tau_last;
+    for (int j = 0; j < control::kNumJoints; ++j) {
+      // Some beyond the limit (a clamped fallback): the box is then taken from the limit.
+      tau_last[j] = 1.2 * unit(rng) * robot().limits(j).tau_max_Nm;
+    }
+    updateTorqueLimitTask(dyn, &tau_last, kStepFrac, task);
+    const VectorY y = randomY(rng);
+    Eigen::Matrix<double, control::kNumJoints, 1> tau =
+        (dyn.M * L::vdot(y) + dyn.h).tail<control::kNumJoints>();
+    for (int f = 0; f < control::kNumFeet; ++f) {
+      tau -= (dyn.J_foot[f].transpose() * L::force(y, f)).tail<control::kNumJoints>();
+    }
+    const Eigen::VectorXd slack = task.f - task.D * y;
+    for (int j = 0; j < control::kNumJoints; ++j) {
+      const double limit = robot().limits(j).tau_max_Nm;
+      const double last = std::clamp(tau_last[j], -limit, limit);
+      const double hi = std::min(limit, last + kStepFrac * limit);
+      const double lo = std::max(-limit, last - kStepFrac * limit);
+      EXPECT_LE(lo, hi);
+      const double tol = 1e-8 * std::max(1.0, std::abs(tau[j]));
+      EXPECT_NEAR(slack[j] * limit, hi - tau[j], tol);
+      EXPECT_NEAR(slack[control::kNumJoints + j] * limit, tau[j] - lo, tol);
+    }
+  }
+}
+
+// Below the hand's rows, the base pose and the arm's accelerations share a level: the solve must
+// be the weighted least squares of the two under the hand's rows (the KKT system, solved here
+// directly), and near a singular arm the damping must keep the arm's accelerations bounded.
+TEST_F(TasksTest, ArmDampingBesideTheBasePoseIsTheWeightedSplitUnderTheHand) {
+  // The most singular wrist angle near j5 = pi at the stand pose (the arm Jacobian's SVD).
+  constexpr int kJ5 = control::kFirstArmJoint + 4;
+  model::VectorQ q = robot().standPose();
+  double sigma_min = 1e9, best_j5 = 0.0;
+  for (double j5 = std::numbers::pi - 0.5; j5 <= std::numbers::pi + 0.5; j5 += 0.005) {
+    q[7 + kJ5] = j5;
+    dyn.update(q, model::VectorV::Zero());
+    Eigen::Matrix<double, 6, 6> j_arm =
+        dyn.J_ee.middleCols<6>(L::jointVdot(control::kFirstArmJoint));
+    j_arm.bottomRows<3>() *= kEeAngularScale_m;
+    const double s = Eigen::JacobiSVD<Eigen::Matrix<double, 6, 6>>(j_arm).singularValues()[5];
+    if (s < sigma_min) sigma_min = s, best_j5 = j5;
+  }
+  q[7 + kJ5] = best_j5;
+  dyn.update(q, model::VectorV::Zero());
+  ASSERT_LT(sigma_min, 0.01);  // the oracle below is about a nearly singular arm
+
+  qp::Task hand = makeTask("end_effector", kPoseRows, 0);
+  hand.A.leftCols<L::kNumVdot>() = dyn.J_ee;
+  hand.A.bottomRows<3>() *= kEeAngularScale_m;
+  hand.b.setZero();  // the hand held still (v = 0, so no Jdot v)
+  Eigen::Matrix<double, 6, 1> a_base;
+  a_base << 0.5, -0.3, 0.4, 0.8, -0.6, 0.2;  // m/s^2, rad/s^2
+  qp::Task base = makeTask("base_pose", kPoseRows, 0);
+  base.A.leftCols<6>().setIdentity();
+  base.b = a_base;
+
+  for (const double w : {0.0, 0.03}) {
+    SCOPED_TRACE("weight " + std::to_string(w));
+    qp::Task damping = makeTask("arm_acceleration_damping", control::kNumArmJoints, 0);
+    updateArmAccelerationDampingTask(w, damping);
+    qp::Task lower = makeTask("base_pose", 2 * kPoseRows, 0);
+    copyRowsInto({&base, &damping}, lower);
+    const std::vector<qp::Task> levels = {hand, lower};
+    qp::HqpSolver solver;
+    solver.setup(L::kSize, {qp::shapeOf(hand), qp::shapeOf(lower)});
+    ASSERT_EQ(solver.solve(levels), qp::HqpStatus::Solved);
+    const VectorY& y = solver.solution();
+    EXPECT_LT((hand.A * y - hand.b).norm(), 1e-9);  // the hand's rows first, exactly
+
+    // Oracle: min |x_b - a|^2 + w^2 |x_a|^2 s.t. J_b x_b + J_a x_a = 0 over the base's and the
+    // arm's accelerations (the hand's rows have no leg columns).
+    Eigen::Matrix<double, 6, 12> j;
+    j << hand.A.leftCols<6>(), hand.A.middleCols<6>(L::jointVdot(control::kFirstArmJoint));
+    Eigen::Matrix<double, 18, 18> kkt = Eigen::Matrix<double, 18, 18>::Zero();
+    kkt.topLeftCorner<6, 6>().setIdentity();
+    kkt.block<6, 6>(6, 6) = (w * w + 1e-14) * Eigen::Matrix<double, 6, 6>::Identity();
+    kkt.topRightCorner<12, 6>() = j.transpose();
+    kkt.bottomLeftCorner<6, 12>() = j;
+    Eigen::Matrix<double, 18, 1> rhs = Eigen::Matrix<double, 18, 1>::Zero();
+    rhs.head<6>() = a_base;
+    const Eigen::Matrix<double, 18, 1> x = kkt.fullPivLu().solve(rhs);
+    const Eigen::Matrix<double, 6, 1> arm = y.segment<6>(L::jointVdot(control::kFirstArmJoint));
+    if (w > 0.0) {
+      EXPECT_LT((y.head<6>() - x.head<6>()).norm(), 1e-7);
+      EXPECT_LT((arm - x.segment<6>(6)).norm(), 1e-6 * std::max(1.0, arm.norm()));
+      // At the optimum w^2 |x_a|^2 is at most the cost of x = 0, |a|^2.
+      EXPECT_LE(arm.norm(), a_base.norm() / w * (1.0 + 1e-9));
+    } else {
+      // Undamped, the base's rows hold exactly and the arm pays 1/sigma for them.
+      EXPECT_LT((y.head<6>() - a_base).norm(), 1e-8);
+      EXPECT_GT(arm.norm(), 3.0 * a_base.norm() / 0.03);
     }
   }
 }

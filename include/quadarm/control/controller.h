@@ -25,6 +25,9 @@ struct ControllerCounters {
   // Ticks where a commanded stance force left the controller's friction polygon or its normal
   // force bounds, or a swing foot was commanded a force (relative tolerance 1e-6).
   long friction_violation_ticks = 0;
+  // Ticks where the controller's torque slew-rate bound held a joint's torque step
+  // (wbc::CoreConfig::torque_step_max_frac): where its solve would otherwise have jumped.
+  long torque_step_bound_ticks = 0;
   // Mode switches taken, and mode events refused (wbc/mode_supervisor.h); 0 for one-mode
   // controllers.
   long mode_switches = 0;

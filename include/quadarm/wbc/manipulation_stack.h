@@ -38,6 +38,9 @@ struct ManipulationConfig : CoreConfig {
                          .height_rate_max_m_s = 0.25,
                          .yaw_rate_max_rad_s = 0.4};
   plan::EeGovernorLimits ee_limits;
+  // Weight of the arm's accelerations (rad/s^2) against the base pose's rows (m/s^2, rad/s^2) in
+  // the base_pose level (updateArmAccelerationDampingTask); 0 leaves the split to the base alone.
+  double arm_acc_damping = 0.03;
 };
 
 class ManipulationStack final : public TaskStack {
@@ -58,6 +61,7 @@ class ManipulationStack final : public TaskStack {
 
   const model::RobotModel& model_;
   ManipulationConfig config_;
+  qp::Task base_pose_, arm_damping_;  // the parts of the base_pose level
   int shoulder_body_ = -1;
   plan::EeGovernor governor_;
   plan::EeGovernorInput governor_in_;

@@ -30,7 +30,9 @@ class StackController : public control::Controller, public HqpController {
   // The solver's settings, for tools and tests (for example, to provoke a failing QP).
   qp::HqpSettings& solverSettings() { return core_.solverSettings(); }
   const VectorY& lastSolution() const { return core_.lastSolution(); }
-  void continueFrom(const VectorY& y) { core_.continueFrom(y); }
+  void continueFrom(const VectorY& y, const control::JointCommand::JointVector* tau_last) {
+    core_.continueFrom(y, tau_last);
+  }
   const WholeBodyCore& core() const { return core_; }
   const Stack& stack() const { return stack_; }
 

@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include "quadarm/control/joint_command.h"
 #include "quadarm/model/robot_dynamics.h"
 #include "quadarm/model/singular_band.h"
 #include "quadarm/qp/task.h"
@@ -167,8 +168,14 @@ void updateFrictionTask(const Contacts& contacts, const FrictionParams& params, 
 // feet. Equalities, not +-I inequality pairs, so the QP's active set never has to find them.
 void updateSwingForceTask(const Contacts& contacts, qp::Task& task);
 // Torque limits through eq. (8): -tau_max <= M_j vdot + h_j - J_cj^T lambda <= tau_max, each row
-// divided by its tau_max (slack in fractions of the limit). 36 rows.
-void updateTorqueLimitTask(const model::RobotDynamics& dyn, qp::Task& task);
+// divided by its tau_max (slack in fractions of the limit). 36 rows. With tau_last (the torque
+// the controller sent on the last tick, inside the limits) and step_max_frac > 0, each joint's
+// box is also narrowed to tau_last +- step_max_frac * tau_max: a slew-rate bound. It never empties
+// the box (tau_last lies in both), and the physics level stays feasible with it: tau = tau_last
+// with any feasible forces, the accelerations solved from the whole dynamics.
+void updateTorqueLimitTask(const model::RobotDynamics& dyn,
+                           const control::JointCommand::JointVector* tau_last, double step_max_frac,
+                           qp::Task& task);
 // Joint position limits by the Taylor look-ahead (13-15) intersected with the speed limits, as
 // bounds on the joint accelerations; each row divided by qd_max / dt (the acceleration that
 // reaches the speed limit from rest within the look-ahead). The box [lower, upper] never inverts:
@@ -271,6 +278,13 @@ struct RegularisationWeights {
 void updateRegularisationTask(const RegularisationWeights& weights, const model::VectorQ& q,
                               const model::VectorV& v, const model::VectorQ& posture,
                               const VectorY* last, qp::Task& task);
+
+// The arm's joint accelerations, weighted: weight * qdd_arm = 0, 6 rows. Beside the base pose
+// below the hand (manipulation), it is the damped-least-squares term of the split between the
+// base and the arm: with the hand's rows above fixing the arm given the base, holding the base's
+// acceleration exactly costs arm accelerations of 1/sigma times the base's (sigma: the arm
+// Jacobian's smallest singular value), so near a singular arm the base gives a little instead.
+void updateArmAccelerationDampingTask(double weight, qp::Task& task);
 
 // Copies the rows of `parts` into `level`, whose shape must be the sum of theirs (make it once
 // with qp::stackTasks). No allocation, unlike qp::stackTasks.

@@ -42,6 +42,11 @@ struct CoreConfig {
   // Active-set iterations of a whole solve (HqpSettings::iteration_budget): the deterministic
   // bound on the worst tick; past it the fallback holds the last solution (docs/hqp.md).
   int qp_iteration_budget = 400;
+  // The most a joint's eq. (11) torque may change from one tick to the next, as a fraction of its
+  // limit, kept as a bound of the physics level (updateTorqueLimitTask); 0 leaves it unbounded.
+  // Where a solve's active set changes, the optimum of a lexicographic QP can jump; this bound
+  // turns such a jump into a ramp that the levels below absorb. Ticks where it binds are counted.
+  double torque_step_max_frac = 0.0;
   // Joints kept on their side of a kinematic singularity, inside the joint-limit level.
   std::vector<SingularBand> singular_bands = armSingularBands();
 };
@@ -92,9 +97,13 @@ class WholeBodyCore {
   // After reset: the last solution of the controller this one takes over from (a mode switch),
   // so that its forces seed the regularisation's force continuity (and the fallback's hold)
   // instead of the first tick finding its own force distribution from nothing.
-  void continueFrom(const VectorY& y) {
+  // tau_last: the eq. (11) torque that controller sent on its last tick, where the slew-rate
+  // bound (CoreConfig::torque_step_max_frac) continues from; nullptr when it sent none.
+  void continueFrom(const VectorY& y, const control::JointCommand::JointVector* tau_last) {
     y_ = y;
     have_solution_ = true;
+    have_tau_last_ = tau_last != nullptr;
+    if (have_tau_last_) tau_last_ = *tau_last;
   }
   void compute(const control::RobotState& state, const control::OperatorCommand& op,
                control::JointCommand& command);
@@ -105,6 +114,11 @@ class WholeBodyCore {
   const qp::HqpSolver& solver() const { return solver_; }
   qp::HqpSettings& solverSettings() { return solver_.settings(); }
   const VectorY& lastSolution() const { return y_; }
+  // The eq. (11) torque of the last tick; nullptr before one and after a damped fallback (whose
+  // torque is the joint PD's, computed by the driver).
+  const control::JointCommand::JointVector* lastTorque() const {
+    return have_tau_last_ ? &tau_last_ : nullptr;
+  }
   const model::RobotDynamics& dynamics() const { return dyn_; }
   const Contacts& contacts() const { return contacts_; }
 
@@ -132,6 +146,8 @@ class WholeBodyCore {
   qp::HqpSolver solver_;
   VectorY y_ = VectorY::Zero();  // last good solution
   bool have_solution_ = false;
+  control::JointCommand::JointVector tau_last_ = control::JointCommand::JointVector::Zero();
+  bool have_tau_last_ = false;
   int failures_in_a_row_ = 0;
   control::ControllerCounters counters_;
   control::TrackingDiagnostics tracking_;
