@@ -40,7 +40,7 @@ struct ManipulationConfig : CoreConfig {
   plan::EeGovernorLimits ee_limits;
   // Weight of the arm's accelerations (rad/s^2) against the base pose's rows (m/s^2, rad/s^2) in
   // the base_pose level (updateArmAccelerationDampingTask); 0 leaves the split to the base alone.
-  double arm_acc_damping = 0.03;
+  double arm_acc_damping = 0.01;
 };
 
 class ManipulationStack final : public TaskStack {
