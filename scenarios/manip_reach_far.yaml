@@ -31,7 +31,8 @@ expect:
   self_collision_ticks: {max: 0}
   torque_chatter_ticks: {max: 0}
   # Ticks where the torque slew-rate bound held a step (docs/wbc.md): where the solve's active
-  # set changes as the hind feet unload near the arm's reach. Measured 17.
+  # set changes as the hind feet unload near the arm's reach. Measured 17; the limit is a
+  # regression guard, with room for other machines.
   torque_step_bound_ticks: {max: 100}
   foot_slip_path_m: {max: 0.01}
   ee_cmd_refused_max_m: {max: 0.001}

@@ -87,7 +87,7 @@ bool WholeBodyCore::forcesKeepFriction(const VectorY& y) const {
   return true;
 }
 
-void WholeBodyCore::torquesFrom(const VectorY& y, control::JointCommand& command) {
+void WholeBodyCore::torquesFrom(const VectorY& y, bool from_solve, control::JointCommand& command) {
   // Eq. (11): tau = M_j vdot + h_j - J_cj^T lambda. The physics level keeps it inside the limits;
   // the clamp is a last resort (a held fallback solution at a new state), counted when it acts.
   control::JointCommand::JointVector tau =
@@ -100,7 +100,7 @@ void WholeBodyCore::torquesFrom(const VectorY& y, control::JointCommand& command
     const double limit = model_.limits(j).tau_max_Nm;
     if (!(std::abs(tau[j]) <= limit * (1.0 + kTorqueTolerance))) saturated = true;
     command.tau_ff_Nm[j] = std::isfinite(tau[j]) ? std::clamp(tau[j], -limit, limit) : 0.0;
-    if (have_tau_last_ && config_.torque_step_max_frac > 0.0 &&
+    if (from_solve && have_tau_last_ && config_.torque_step_max_frac > 0.0 &&
         std::abs(command.tau_ff_Nm[j] - tau_last_[j]) >=
             config_.torque_step_max_frac * limit * (1.0 - kStepBoundTolerance)) {
       step_bound = true;
@@ -137,7 +137,10 @@ void WholeBodyCore::dampToStand(const control::RobotState& state,
 
 void WholeBodyCore::compute(const control::RobotState& state, const control::OperatorCommand& op,
                             control::JointCommand& command) {
-  if (guardNonFiniteState(state, counters_, command)) return;
+  if (guardNonFiniteState(state, counters_, command)) {
+    have_tau_last_ = false;  // the safe command (zero torque, damping) was sent
+    return;
+  }
   const model::VectorQ q = model::withUnitQuaternion(state.q);
   dyn_.update(q, state.v);
   stack_.updateContacts(dyn_, state, op, have_solution_ ? &y_ : nullptr, contacts_);
@@ -173,13 +176,14 @@ void WholeBodyCore::compute(const control::RobotState& state, const control::Ope
     y_ = solver_.solution();
     have_solution_ = true;
     failures_in_a_row_ = 0;
-    torquesFrom(y_, command);
+    torquesFrom(y_, /*from_solve=*/true, command);
   } else {
     ++counters_.qp_fallback_ticks;
     ++failures_in_a_row_;
     if (have_solution_ && failures_in_a_row_ <= config_.fallback_hold_ticks) {
       friction_violated = friction_violated || !forcesKeepFriction(y_);  // contacts changed
-      torquesFrom(y_, command);
+      // Not slew-bounded: the held solution's torque at the new state (counted as fallback).
+      torquesFrom(y_, /*from_solve=*/false, command);
     } else {
       dampToStand(state, command);
       have_tau_last_ = false;  // the driver's PD makes the torque now

@@ -15,6 +15,7 @@
 
 #include "../model/test_configurations.h"
 #include "quadarm/qp/hqp.h"
+#include "quadarm/wbc/manipulation_stack.h"
 #include "quadarm/wbc/tasks.h"
 
 namespace quadarm::wbc {
@@ -92,6 +93,9 @@ TEST_F(TasksTest, TorqueLimitRowsAreEquationEightAgainstTheLimits) {
   }
 }
 
+// The slew-rate bound: each row is eq. (8) against min(limit, last + step) and
+// max(-limit, last - step), and the physics stays feasible with it: the last torque itself, with
+// any forces, and the accelerations of the whole dynamics (MuJoCo-independent: M and h of dyn).
 TEST_F(TasksTest, TorqueSlewBoundNarrowsEachBoxAroundTheLastTorqueAndNeverEmptiesIt) {
   qp::Task task = makeTask("torque", 0, kTorqueLimitRows);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
@@ -102,7 +106,7 @@ TEST_F(TasksTest, TorqueSlewBoundNarrowsEachBoxAroundTheLastTorqueAndNeverEmptie
     dyn.update(q, v);
     control::JointCommand::JointVector tau_last;
     for (int j = 0; j < control::kNumJoints; ++j) {
-      // Some beyond the limit (a clamped fallback): the box is then taken from the limit.
+      // Some beyond the limit: a caller's torque is taken as its clamp to the limit.
       tau_last[j] = 1.2 * unit(rng) * robot().limits(j).tau_max_Nm;
     }
     updateTorqueLimitTask(dyn, &tau_last, kStepFrac, task);
@@ -118,11 +122,30 @@ TEST_F(TasksTest, TorqueSlewBoundNarrowsEachBoxAroundTheLastTorqueAndNeverEmptie
       const double last = std::clamp(tau_last[j], -limit, limit);
       const double hi = std::min(limit, last + kStepFrac * limit);
       const double lo = std::max(-limit, last - kStepFrac * limit);
-      EXPECT_LE(lo, hi);
       const double tol = 1e-8 * std::max(1.0, std::abs(tau[j]));
       EXPECT_NEAR(slack[j] * limit, hi - tau[j], tol);
       EXPECT_NEAR(slack[control::kNumJoints + j] * limit, tau[j] - lo, tol);
     }
+
+    // Feasible: y with the clamped last torque, random forces, vdot = M^-1 (S^T tau + J^T f - h).
+    VectorY y_last = randomY(rng);
+    model::VectorV generalized = -dyn.h;
+    for (int j = 0; j < control::kNumJoints; ++j) {
+      const double limit = robot().limits(j).tau_max_Nm;
+      generalized[L::kBaseDofs + j] += std::clamp(tau_last[j], -limit, limit);
+    }
+    for (int f = 0; f < control::kNumFeet; ++f) {
+      generalized += dyn.J_foot[f].transpose() * L::force(y_last, f);
+    }
+    L::vdot(y_last) = dyn.M.ldlt().solve(generalized);
+    const Eigen::VectorXd rows = task.D * y_last - task.f;
+    EXPECT_LE(rows.maxCoeff(), 1e-8);
+
+    // Off (step 0) with a last torque: the plain limits.
+    qp::Task plain = makeTask("torque", 0, kTorqueLimitRows);
+    updateTorqueLimitTask(dyn, nullptr, 0.0, plain);
+    updateTorqueLimitTask(dyn, &tau_last, 0.0, task);
+    EXPECT_EQ(task.f, plain.f);
   }
 }
 
@@ -157,7 +180,7 @@ TEST_F(TasksTest, ArmDampingBesideTheBasePoseIsTheWeightedSplitUnderTheHand) {
   base.A.leftCols<6>().setIdentity();
   base.b = a_base;
 
-  for (const double w : {0.0, 0.03}) {
+  for (const double w : {0.0, ManipulationConfig{}.arm_acc_damping}) {
     SCOPED_TRACE("weight " + std::to_string(w));
     qp::Task damping = makeTask("arm_acceleration_damping", control::kNumArmJoints, 0);
     updateArmAccelerationDampingTask(w, damping);
@@ -176,7 +199,7 @@ TEST_F(TasksTest, ArmDampingBesideTheBasePoseIsTheWeightedSplitUnderTheHand) {
     j << hand.A.leftCols<6>(), hand.A.middleCols<6>(L::jointVdot(control::kFirstArmJoint));
     Eigen::Matrix<double, 18, 18> kkt = Eigen::Matrix<double, 18, 18>::Zero();
     kkt.topLeftCorner<6, 6>().setIdentity();
-    kkt.block<6, 6>(6, 6) = (w * w + 1e-14) * Eigen::Matrix<double, 6, 6>::Identity();
+    kkt.block<6, 6>(6, 6) = w * w * Eigen::Matrix<double, 6, 6>::Identity();
     kkt.topRightCorner<12, 6>() = j.transpose();
     kkt.bottomLeftCorner<6, 12>() = j;
     Eigen::Matrix<double, 18, 1> rhs = Eigen::Matrix<double, 18, 1>::Zero();
@@ -186,12 +209,16 @@ TEST_F(TasksTest, ArmDampingBesideTheBasePoseIsTheWeightedSplitUnderTheHand) {
     if (w > 0.0) {
       EXPECT_LT((y.head<6>() - x.head<6>()).norm(), 1e-7);
       EXPECT_LT((arm - x.segment<6>(6)).norm(), 1e-6 * std::max(1.0, arm.norm()));
-      // At the optimum w^2 |x_a|^2 is at most the cost of x = 0, |a|^2.
+      // At the optimum w^2 |x_a|^2 is at most the cost of x = 0, |a|^2 (the hand's b is 0 here).
       EXPECT_LE(arm.norm(), a_base.norm() / w * (1.0 + 1e-9));
     } else {
-      // Undamped, the base's rows hold exactly and the arm pays 1/sigma for them.
+      // Undamped, the base's rows hold exactly and the arm pays for them through its inverse:
+      // x_a = -J_a^-1 J_b a, far larger than the damped bound |a| / w.
       EXPECT_LT((y.head<6>() - a_base).norm(), 1e-8);
-      EXPECT_GT(arm.norm(), 3.0 * a_base.norm() / 0.03);
+      const Eigen::Matrix<double, 6, 1> undamped =
+          -j.rightCols<6>().fullPivLu().solve(j.leftCols<6>() * a_base);
+      EXPECT_LT((arm - undamped).norm(), 1e-6 * undamped.norm());
+      EXPECT_GT(arm.norm(), a_base.norm() / ManipulationConfig{}.arm_acc_damping);
     }
   }
 }

@@ -4,7 +4,9 @@
 //                 support polygon (inequalities above the end effector: the torso adapts to the
 //                 hand, but never tips);
 //   end_effector: pose (19), reference from the governor, with integral action;
-//   base_pose:    pose (21), reference = the pose when manipulation began.
+//   base_pose:    pose (21), reference = the pose when manipulation began, beside the arm's
+//                 joint accelerations at a small weight (damped least squares near a singular
+//                 arm, docs/wbc.md): 12 rows.
 // When the end effector runs out of reach, end_effector takes the base's freedom and the torso
 // adapts (Fig. 3-4), inside the safe set.
 //

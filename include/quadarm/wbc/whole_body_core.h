@@ -125,7 +125,9 @@ class WholeBodyCore {
  private:
   void buildCoreLevels(const model::VectorQ& q, const model::VectorV& v);
   // Eq. (11) at the current state; counts a saturation before the last-resort clamp.
-  void torquesFrom(const VectorY& y, control::JointCommand& command);
+  // from_solve: y is this tick's solution, so the slew-rate bound held; a step at the bound is
+  // counted (torque_step_bound_ticks). False for the held fallback.
+  void torquesFrom(const VectorY& y, bool from_solve, control::JointCommand& command);
   void dampToStand(const control::RobotState& state, control::JointCommand& command) const;
   // True when y keeps the friction polygons, the normal bounds and the swing pins.
   bool forcesKeepFriction(const VectorY& y) const;
