@@ -15,6 +15,7 @@ namespace {
 constexpr int kLevelSafeSet = 0;
 constexpr int kLevelEndEffector = 1;
 constexpr int kLevelBase = 2;
+constexpr int kElbow = control::kFirstArmJoint + 2;  // j3, whose stretch band the governor counts
 
 // Scales v down so that its norm is at most max.
 void clampNorm(double max, Eigen::Ref<Eigen::Vector3d> v) {
@@ -51,7 +52,13 @@ std::vector<qp::Task> ManipulationStack::makeLevels() const {
           makeTask("base_pose", 2 * kPoseRows, 0)};
 }
 
-void ManipulationStack::reset(const model::RobotDynamics& dyn, const model::VectorQ&) {
+void ManipulationStack::reset(const model::RobotDynamics& dyn, const model::VectorQ& q) {
+  // The elbow's side of its stretch band, as the core's joint-limit level takes it at reset
+  // (singularBandBounds): the two must agree even when a push carries the elbow across pi.
+  elbow_side_ = model::JointInterval{};
+  for (const model::SingularBand& band : model::kArmSingularBands) {
+    if (band.joint == kElbow) elbow_side_ = model::bandSide(band, q[7 + kElbow]);
+  }
   const Eigen::Vector3d shoulder(dyn.mjdata().xpos + 3 * shoulder_body_);
   governor_.reset(dyn.ee_pos_m, dyn.ee_R, shoulder);
   base_ref_ = PoseReference{};
@@ -111,18 +118,15 @@ void ManipulationStack::updateLevels(const TickContext& tick, std::span<qp::Task
   // it (manip_soak seed 4 rolled its trunk to 0.35 rad that way). The wrist's band is left out:
   // at it the other wrist joints turn the hand on, and capping it slowed the reach for the ground
   // (9 cm of manip_reach_ground's 0.9 m refused).
-  constexpr int kElbow = kFirstArmJoint + 2;
   for (int i = 0; i < kNumArmJoints; ++i) {
     const int joint = kFirstArmJoint + i;
     const model::JointLimits& lim = model_.limits(joint);
     const double q = tick.q[7 + joint];
     model::JointInterval free;
     if (lim.position_limited) free = {lim.q_min_rad, lim.q_max_rad};
-    for (const model::SingularBand& band : model::kArmSingularBands) {
-      if (band.joint != joint || joint != kElbow) continue;
-      const model::JointInterval side = model::bandSide(band, q);
-      free.min_rad = std::max(free.min_rad, side.min_rad);
-      free.max_rad = std::min(free.max_rad, side.max_rad);
+    if (joint == kElbow) {
+      free.min_rad = std::max(free.min_rad, elbow_side_.min_rad);
+      free.max_rad = std::min(free.max_rad, elbow_side_.max_rad);
     }
     governor_in_.room_neg[L::kBaseDofs + i] = std::max(0.0, q - free.min_rad);
     governor_in_.room_pos[L::kBaseDofs + i] = std::max(0.0, free.max_rad - q);

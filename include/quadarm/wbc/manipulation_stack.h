@@ -67,7 +67,8 @@ class ManipulationStack final : public TaskStack {
   int shoulder_body_ = -1;
   plan::EeGovernor governor_;
   plan::EeGovernorInput governor_in_;
-  SafeSetParams safe_set_;  // config_.safe_set, its yaw band centred on the yaw at reset
+  model::JointInterval elbow_side_;  // the elbow's side of its stretch band, fixed at reset
+  SafeSetParams safe_set_;           // config_.safe_set, its yaw band centred on the yaw at reset
   PoseReference ee_ref_, base_ref_;
   Eigen::Matrix<double, 6, 1> ee_integral_ = Eigen::Matrix<double, 6, 1>::Zero();  // m s, rad s
   Eigen::Matrix<double, 6, 1> ee_integral_acc_ = Eigen::Matrix<double, 6, 1>::Zero();
