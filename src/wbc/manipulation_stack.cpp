@@ -53,12 +53,12 @@ std::vector<qp::Task> ManipulationStack::makeLevels() const {
 }
 
 void ManipulationStack::reset(const model::RobotDynamics& dyn, const model::VectorQ& q) {
-  // The elbow's side of its stretch band, as the core's joint-limit level takes it at reset
-  // (singularBandBounds): the two must agree even when a push carries the elbow across pi.
-  elbow_side_ = model::JointInterval{};
-  for (const model::SingularBand& band : model::kArmSingularBands) {
-    if (band.joint == kElbow) elbow_side_ = model::bandSide(band, q[7 + kElbow]);
-  }
+  // The elbow's side of its stretch band, taken as the core's joint-limit level takes it at reset
+  // (the same bands, the same singularBandBounds): the two must agree even when a push carries
+  // the elbow across pi.
+  JointLimitParams bands;
+  singularBandBounds(config_.singular_bands, q, bands);
+  elbow_side_ = {bands.band_min_rad[kElbow], bands.band_max_rad[kElbow]};
   const Eigen::Vector3d shoulder(dyn.mjdata().xpos + 3 * shoulder_body_);
   governor_.reset(dyn.ee_pos_m, dyn.ee_R, shoulder);
   base_ref_ = PoseReference{};
