@@ -1,6 +1,7 @@
 # Unmodelled payload (issue 8): 2 kg in the hand that the controller's model does not know
 # (19.6 N down), while the operator moves the end effector +-0.1 m in x, y and z (5 cm/s). The
-# EE task's integral action takes up the load; the governor refuses nothing it can do.
+# controller's payload observer learns the load (docs/wbc.md) and the EE task's integral action
+# takes up the transient; the governor refuses nothing it can do.
 format_version: 1
 name: manip_payload
 description: EE moves of +-0.1 m in x, y, z with an unmodelled 2 kg payload in the hand

@@ -19,7 +19,8 @@ quadarm_test(app_tests SOURCES app/scenario_test.cpp app/cli_test.cpp app/cli_in
 target_compile_definitions(app_tests PRIVATE QUADARM_HQP_SOLVE="$<TARGET_FILE:hqp_solve>")
 quadarm_test(wbc_tests SOURCES wbc/stand_controller_test.cpp wbc/tasks_test.cpp
                         wbc/manipulation_controller_test.cpp wbc/trot_controller_test.cpp
-                        wbc/mode_supervisor_test.cpp
+                        wbc/mode_supervisor_test.cpp wbc/arm_holding_torque_test.cpp
+                        wbc/payload_observer_test.cpp
              LIBS quadarm_wbc quadarm_sim)
 add_dependencies(app_tests quadarm hqp_solve)
 

@@ -78,7 +78,7 @@ void CsvLog::writeHeader() {
     out << ",qp_failed_level";
     for (int p = 0; p < tracking->num_levels; ++p) out << ",slack_" << tracking->level_names[p];
     out << ",ee_cmd_vx_m_s,ee_cmd_vy_m_s,ee_cmd_vz_m_s,ee_ref_vx_m_s,ee_ref_vy_m_s,ee_ref_vz_m_s"
-           ",ee_refused_m,ee_refused_rad,ee_at_boundary";
+           ",ee_refused_m,ee_refused_rad,ee_at_boundary,payload_est_kg";
   }
   if (loco_) {
     out << ",gait_mode";
@@ -148,7 +148,7 @@ void CsvLog::write(const control::RobotState& state, const control::JointCommand
     for (int i = 0; i < 3; ++i) out << ',' << tracking->ee_cmd_twist[i];
     for (int i = 0; i < 3; ++i) out << ',' << tracking->ee_ref_twist[i];
     out << ',' << tracking->ee_refused_m << ',' << tracking->ee_refused_rad << ','
-        << tracking->ee_at_boundary;
+        << tracking->ee_at_boundary << ',' << tracking->payload_est_kg;
     if (loco_) {
       out << ',' << gaitModeCode(tracking->gait_mode);
       for (const auto* flags :

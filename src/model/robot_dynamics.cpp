@@ -45,6 +45,8 @@ void RobotDynamics::update(const VectorQ& q, const VectorV& v) {
   mju_zero(d->ctrl, m.nu);
   mju_zero(d->qfrc_applied, kNv);
   mju_zero(d->xfrc_applied, 6 * m.nbody);
+  mass_kg =
+      model_.totalMass_kg();  // every quantity is the model's again (a load may have been added)
 
   mj_fwdPosition(&m, d);        // kinematics, CoM frames, composite inertia, M
   mj_fwdVelocity(&m, d);        // velocities, cdof_dot, passive forces, qfrc_bias

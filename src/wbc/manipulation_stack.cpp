@@ -30,6 +30,7 @@ void clampNorm(double max, Eigen::Ref<Eigen::Vector3d> v) {
 ManipulationConfig::ManipulationConfig() {
   regularisation.force_continuity = 0.98;
   torque_step_max_frac = 0.09;
+  payload_observer.enabled = true;
 }
 
 ManipulationStack::ManipulationStack(const model::RobotModel& model,
@@ -38,12 +39,15 @@ ManipulationStack::ManipulationStack(const model::RobotModel& model,
       config_(config),
       base_pose_(makeTask("base_pose", kPoseRows, 0)),
       arm_damping_(makeTask("arm_acceleration_damping", control::kNumArmJoints, 0)),
-      governor_(config.ee_limits) {
+      governor_(config.ee_limits),
+      holding_model_(model) {
   updateArmAccelerationDampingTask(config.arm_acc_damping, arm_damping_);
   shoulder_body_ = mj_name2id(&model.mj(), mjOBJ_BODY, "arm_link2");
   if (shoulder_body_ < 0) throw model::ModelError(model.path() + ": body 'arm_link2' not found");
   for (int i = 0; i < kNumArmJoints; ++i) {
     governor_in_.arm_speed_limit_rad_s[i] = model.limits(kFirstArmJoint + i).qd_max_rad_s;
+    governor_in_.hold_torque_max_Nm[i] =
+        config.arm_hold_torque_frac * model.limits(kFirstArmJoint + i).tau_max_Nm;
   }
 }
 
@@ -131,6 +135,10 @@ void ManipulationStack::updateLevels(const TickContext& tick, std::span<qp::Task
     governor_in_.room_neg[L::kBaseDofs + i] = std::max(0.0, q - free.min_rad);
     governor_in_.room_pos[L::kBaseDofs + i] = std::max(0.0, free.max_rad - q);
   }
+  holding_model_.compute(dyn, tick.payload.massKg(), tick.payload.loadPosition_m(dyn.ee_pos_m),
+                         holding_);
+  governor_in_.hold_torque_Nm = holding_.tau_Nm;
+  governor_in_.hold_torque_rate = holding_.rate;
   governor_.update(governor_in_, tick.dt_s);
 
   ee_ref_.pos_m = governor_.pos_m();

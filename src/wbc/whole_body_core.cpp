@@ -25,7 +25,11 @@ constexpr double kStepBoundTolerance = 1e-6;
 
 WholeBodyCore::WholeBodyCore(const model::RobotModel& model, const CoreConfig& config,
                              TaskStack& stack)
-    : model_(model), config_(config), stack_(stack), dyn_(model) {
+    : model_(model),
+      config_(config),
+      stack_(stack),
+      dyn_(model),
+      payload_(config.payload_observer) {
   config_.joint_limits.control_dt_s = config.control_dt_s;
   dynamics_ = makeTask("dynamics", kDynamicsRows, 0);
   swing_ = makeTask("swing_force", kSwingForceRows, 0);
@@ -57,6 +61,7 @@ void WholeBodyCore::reset(const control::RobotState& state) {
   stack_.reset(dyn_, q);
   singularBandBounds(config_.singular_bands, q, config_.joint_limits);
   posture_ = q;
+  payload_.reset();
   have_solution_ = false;
   have_tau_last_ = false;
   failures_in_a_row_ = 0;
@@ -139,14 +144,20 @@ void WholeBodyCore::compute(const control::RobotState& state, const control::Ope
                             control::JointCommand& command) {
   if (guardNonFiniteState(state, counters_, command)) {
     have_tau_last_ = false;  // the safe command (zero torque, damping) was sent
+    payload_.forgetLastTick();
     return;
   }
   const model::VectorQ q = model::withUnitQuaternion(state.q);
   dyn_.update(q, state.v);
+  // The load in the hand, as a known external wrench and a known mass: every use of h below (the
+  // dynamics rows, eq. 11, the torque and joint-limit rows) and of the CoM (the safe set) sees it.
+  h_model_ = dyn_.h;
+  payload_.update(dyn_, state.v, config_.control_dt_s);
+  payload_.applyTo(dyn_, state.v);
   stack_.updateContacts(dyn_, state, op, have_solution_ ? &y_ : nullptr, contacts_);
   buildCoreLevels(q, state.v);
   const TickContext tick{
-      dyn_, q, state.v, op, contacts_, config_.control_dt_s, failures_in_a_row_ > 0};
+      dyn_, q, state.v, op, contacts_, config_.control_dt_s, failures_in_a_row_ > 0, payload_};
   stack_.updateLevels(tick, std::span<qp::Task>(levels_).subspan(kFirstModeLevel, mode_levels_));
   updateRegularisationTask(config_.regularisation, q, state.v, posture_,
                            have_solution_ ? &y_ : nullptr, levels_.back());
@@ -189,6 +200,11 @@ void WholeBodyCore::compute(const control::RobotState& state, const control::Ope
       have_tau_last_ = false;  // the driver's PD makes the torque now
     }
   }
+  if (have_tau_last_) {
+    payload_.remember(dyn_, h_model_, state.v, command.tau_ff_Nm);
+  } else {
+    payload_.forgetLastTick();
+  }
   if (friction_violated) ++counters_.friction_violation_ticks;
   writeDiagnostics(status, solved, first_unsolved);
 }
@@ -200,6 +216,7 @@ void WholeBodyCore::writeDiagnostics(qp::HqpStatus status, bool solved, int firs
     tracking_.foot_force_N[f] = L::force(y_, f);
     tracking_.stance[f] = contacts_.stance[f];
   }
+  tracking_.payload_est_kg = payload_.massKg();
   tracking_.qp_solved = solved;
   tracking_.qp_status = qp::toString(status);
   tracking_.qp_failed_level = first_unsolved;

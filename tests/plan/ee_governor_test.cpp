@@ -107,6 +107,31 @@ TEST(EeGovernorTest, AShareIsCappedByTheRoomLeftOnItsSide) {
   EXPECT_EQ(f.gov.speedScale(), 1.0);
 }
 
+TEST(EeGovernorTest, AHoldingTorqueNearsItsBoundAndNeverPassesIt) {
+  // j2's holding torque grows with the hand's height, 50 Nm/m from 10 Nm; its bound is 20 Nm.
+  // The operator asks the hand up at 0.1 m/s for 5 s, then down.
+  Fixture f;
+  constexpr double kTau0_Nm = 10.0, kGain_Nm_m = 50.0, kBound_Nm = 20.0;
+  f.in.hold_torque_max_Nm[1] = kBound_Nm;
+  f.in.hold_torque_rate.row(1) = kGain_Nm_m * f.in.J.row(2);
+  const auto torque = [&] { return kTau0_Nm + kGain_Nm_m * (f.gov.pos_m().z() - f.start.z()); };
+  f.in.twist_cmd << 0.0, 0.0, 0.1, 0.0, 0.0, 0.0;
+  double tau_max = 0.0;
+  for (int k = 0; k < 2500; ++k) {
+    f.in.hold_torque_Nm[1] = torque();
+    f.run(1);
+    tau_max = std::max(tau_max, torque());
+  }
+  // The creep of 0.1 % of the bound a second allows 0.1 Nm in 5 s; the approach is at 3/s.
+  EXPECT_LE(tau_max, kBound_Nm + 0.1);
+  EXPECT_GT(torque(), kBound_Nm - 0.05);
+  // Down unloads it: not refused (the speed limit allows 0.1 m/s here).
+  f.in.twist_cmd[2] = -0.1;
+  f.in.hold_torque_Nm[1] = torque();
+  f.run(1);
+  EXPECT_EQ(f.gov.speedScale(), 1.0);
+}
+
 TEST(EeGovernorTest, AJoystickStepBecomesARampWithinTheAccelerationLimit) {
   Fixture f;
   f.in.twist_cmd << 0.05, 0.0, 0.0, 0.0, 0.0, 0.1;

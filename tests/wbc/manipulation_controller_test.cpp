@@ -70,11 +70,15 @@ TEST(ManipulationControllerTest, TickAllocatesNothing) {
 }
 
 // Eq. (11) at a state for a given y, clamped to the motor limits: the oracle of the hold fallback.
-control::JointCommand::JointVector torquesOf(const control::RobotState& state, const VectorY& y) {
+// Eq. (11) with the load the controller estimates in the hand (wbc/payload_observer.h) as a known
+// wrench at the hand's site.
+control::JointCommand::JointVector torquesOf(const control::RobotState& state, const VectorY& y,
+                                             const PayloadObserver::Wrench& load) {
   model::RobotDynamics dyn(robot());
   dyn.update(state.q, state.v);
   control::JointCommand::JointVector tau =
-      (dyn.M * VarLayout::vdot(y) + dyn.h).tail<control::kNumJoints>();
+      (dyn.M * VarLayout::vdot(y) + dyn.h - dyn.J_ee.transpose() * load)
+          .tail<control::kNumJoints>();
   for (int f = 0; f < control::kNumFeet; ++f) {
     tau -= (dyn.J_foot[f].transpose() * VarLayout::force(y, f)).tail<control::kNumJoints>();
   }
@@ -110,7 +114,11 @@ TEST(ManipulationControllerTest, FailedQpHoldsTheLastSolutionThenDampsToStand) {
     EXPECT_EQ(controller.counters().qp_fallback_ticks, k);
     // Holding: the last good y, with torques recomputed from eq. (11) at the current state.
     EXPECT_TRUE(controller.lastSolution().isApprox(good));
-    EXPECT_LT((command.tau_ff_Nm - torquesOf(state, good)).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_LT(
+        (command.tau_ff_Nm - torquesOf(state, good, controller.core().payloadObserver().wrench()))
+            .cwiseAbs()
+            .maxCoeff(),
+        1e-9);
     EXPECT_EQ(command.kp_Nm_rad.norm(), 0.0);
   }
   controller.compute(state, op, command);  // persisting: damp to the stand pose
@@ -161,7 +169,10 @@ TEST(ManipulationControllerTest, ASolveStoppedBelowTheLimitLevelsIsUsedAndCounte
     EXPECT_TRUE(!partial || t.qp_failed_level >= WholeBodyCore::kFirstModeLevel);
     EXPECT_TRUE(!partial || controller.lastSolution().isApprox(controller.hqpSolver().solution()));
     const double eq11_error =
-        (command.tau_ff_Nm - torquesOf(state, controller.lastSolution())).cwiseAbs().maxCoeff();
+        (command.tau_ff_Nm -
+         torquesOf(state, controller.lastSolution(), controller.core().payloadObserver().wrench()))
+            .cwiseAbs()
+            .maxCoeff();
     EXPECT_TRUE(!partial || eq11_error < 1e-9) << eq11_error;
     EXPECT_TRUE(!fell_back ||
                 (t.qp_failed_level >= 0 && t.qp_failed_level < WholeBodyCore::kFirstModeLevel));

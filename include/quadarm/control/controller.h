@@ -67,6 +67,8 @@ struct TrackingDiagnostics {
   double ee_refused_m = 0.0;    // integral of |v_cmd - v_ref| since the command last changed
   double ee_refused_rad = 0.0;  // the same for the angular part
   bool ee_at_boundary = false;  // the reachable set stopped the reference this tick
+  // The load in the hand the controller estimates and compensates (kg; 0 without an observer).
+  double payload_est_kg = 0.0;
 
   // Trotting (a loco stack); left at these defaults by the other modes.
   bool loco = false;  // the fields below are a trotting stack's

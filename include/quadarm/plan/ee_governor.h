@@ -14,6 +14,12 @@
 //      speeds that only a joint at its stop or the torso could give; the torso met its band,
 //      and the hand's task then took the trunk's tilt (manip_soak seed 2 pitched at 0.9 rad/s
 //      and drove the shoulder 66 % past its speed limit);
+//      The twist is also scaled so that no arm joint's holding torque (gravity, with the load
+//      the controller estimates in the hand) grows toward its bound faster than
+//      hold_torque_gain (bound - |tau|): the hand is kept out of poses that a motor could only
+//      just hold, with no torque left to brake, to carry a push or to move (an unmodelled 1.5 kg
+//      under random teleoperation held the shoulder at 29 of its 30.5 Nm, and a 25 N push on
+//      the hand then tipped the robot);
 //   2. acceleration: the reference velocity moves toward that twist by at most acc_max dt
 //      (linear) and alpha_max dt (angular) per tick, so a joystick step becomes a ramp;
 //   3. reachable set: the reference stays inside a box around where manipulation began, above a
@@ -67,6 +73,9 @@ struct EeGovernorLimits {
   double max_tracking_error_m = 0.03;    // the reference does not run further ahead than this
   double max_tracking_error_rad = 0.10;  // nor turn further ahead of the measured orientation
   double hand_radius_m = 0.06;           // the hand's size around the EE point, for the keep-outs
+  // A joint's holding torque may grow at most at this rate times what is left to its bound
+  // (EeGovernorInput::hold_torque_max_Nm): it nears the bound exponentially, never past it.
+  double hold_torque_gain_1_s = 3.0;
   // Trunk and legs (trunk box 0.647 x 0.150 x 0.112 m, legs to 0.45 m below, feet at y +-0.14 m),
   // and the arm's base column; base frame (m).
   std::array<KeepOutBox, 2> keep_out{KeepOutBox{{-0.40, -0.20, -0.55}, {0.40, 0.20, 0.06}},
@@ -92,6 +101,13 @@ struct EeGovernorInput {
       Eigen::Matrix<double, 12, 1>::Constant(std::numeric_limits<double>::infinity());
   Eigen::Matrix<double, 12, 1> room_pos =
       Eigen::Matrix<double, 12, 1>::Constant(std::numeric_limits<double>::infinity());
+  // The arm joints' holding torque against gravity (the load in the hand included), its rate per
+  // coordinate of x (Nm per m or rad; wbc::ArmHoldingTorqueModel), and the most the governor lets
+  // it reach (Nm; infinity: no bound).
+  Eigen::Matrix<double, 6, 1> hold_torque_Nm = Eigen::Matrix<double, 6, 1>::Zero();
+  Eigen::Matrix<double, 6, 12> hold_torque_rate = Eigen::Matrix<double, 6, 12>::Zero();
+  Eigen::Matrix<double, 6, 1> hold_torque_max_Nm =
+      Eigen::Matrix<double, 6, 1>::Constant(std::numeric_limits<double>::infinity());
 };
 
 class EeGovernor {

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "quadarm/plan/ee_governor.h"
+#include "quadarm/wbc/arm_holding_torque.h"
 #include "quadarm/wbc/whole_body_core.h"
 
 namespace quadarm::wbc {
@@ -43,6 +44,10 @@ struct ManipulationConfig : CoreConfig {
   // Weight of the arm's accelerations (rad/s^2) against the base pose's rows (m/s^2, rad/s^2) in
   // the base_pose level (updateArmAccelerationDampingTask); 0 leaves the split to the base alone.
   double arm_acc_damping = 0.01;
+  // The governor keeps each arm joint's holding torque (gravity, with the load the controller
+  // estimates in the hand) below this fraction of its motor limit, so that every joint keeps
+  // torque to brake, to carry a push and to move (plan/ee_governor.h).
+  double arm_hold_torque_frac = 0.75;
 };
 
 class ManipulationStack final : public TaskStack {
@@ -67,6 +72,8 @@ class ManipulationStack final : public TaskStack {
   int shoulder_body_ = -1;
   plan::EeGovernor governor_;
   plan::EeGovernorInput governor_in_;
+  ArmHoldingTorqueModel holding_model_;
+  ArmHoldingTorque holding_;
   model::JointInterval elbow_side_;  // the elbow's side of its stretch band, fixed at reset
   SafeSetParams safe_set_;           // config_.safe_set, its yaw band centred on the yaw at reset
   PoseReference ee_ref_, base_ref_;

@@ -22,6 +22,7 @@
 #include "quadarm/model/robot_dynamics.h"
 #include "quadarm/qp/hqp.h"
 #include "quadarm/wbc/contacts.h"
+#include "quadarm/wbc/payload_observer.h"
 #include "quadarm/wbc/tasks.h"
 #include "quadarm/wbc/var_layout.h"
 
@@ -49,6 +50,9 @@ struct CoreConfig {
   double torque_step_max_frac = 0.0;
   // Joints kept on their side of a kinematic singularity, inside the joint-limit level.
   std::vector<SingularBand> singular_bands = armSingularBands();
+  // The load in the hand the model does not know, estimated and added to the model's h
+  // (wbc/payload_observer.h); off unless a mode turns it on.
+  PayloadObserverParams payload_observer;
 };
 
 // What a mode sees of the tick while it writes its levels.
@@ -59,7 +63,8 @@ struct TickContext {
   const control::OperatorCommand& op;
   const Contacts& contacts;
   double dt_s;
-  bool in_fallback;  // the last tick's HQP failed: references should hold still
+  bool in_fallback;                // the last tick's HQP failed: references should hold still
+  const PayloadObserver& payload;  // the load estimated in the hand (already in dyn.h)
 };
 
 // A mode of the whole-body controller: its contact schedule, its levels and its references.
@@ -120,6 +125,7 @@ class WholeBodyCore {
     return have_tau_last_ ? &tau_last_ : nullptr;
   }
   const model::RobotDynamics& dynamics() const { return dyn_; }
+  const PayloadObserver& payloadObserver() const { return payload_; }
   const Contacts& contacts() const { return contacts_; }
 
  private:
@@ -137,7 +143,9 @@ class WholeBodyCore {
   const model::RobotModel& model_;
   CoreConfig config_;
   TaskStack& stack_;
-  model::RobotDynamics dyn_;
+  model::RobotDynamics dyn_;  // its h includes the payload estimate's J_ee^T w after update
+  PayloadObserver payload_;
+  model::VectorV h_model_ = model::VectorV::Zero();  // the model's own h at this tick
   Contacts contacts_;
   model::VectorQ posture_;  // joint posture of the regularisation: the one at reset()
   qp::Task dynamics_, swing_, friction_, torque_;  // parts of the physics level
