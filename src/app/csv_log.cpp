@@ -75,7 +75,7 @@ void CsvLog::writeHeader() {
       for (const char* axis : {"x", "y", "z"})
         out << ",foot_" << model::kFootNames[f] << '_' << axis << "_m";
     }
-    out << ",qp_failed_level";
+    out << ",qp_failed_level,hqp_iterations";
     for (int p = 0; p < tracking->num_levels; ++p) out << ",slack_" << tracking->level_names[p];
     out << ",ee_cmd_vx_m_s,ee_cmd_vy_m_s,ee_cmd_vz_m_s,ee_ref_vx_m_s,ee_ref_vy_m_s,ee_ref_vz_m_s"
            ",ee_refused_m,ee_refused_rad,ee_at_boundary,payload_est_kg";
@@ -143,7 +143,7 @@ void CsvLog::write(const control::RobotState& state, const control::JointCommand
     }
     for (const Eigen::Vector3d& p : tracking->foot_pos_m)
       out << ',' << p.x() << ',' << p.y() << ',' << p.z();
-    out << ',' << tracking->qp_failed_level;
+    out << ',' << tracking->qp_failed_level << ',' << tracking->qp_iterations;
     for (int p = 0; p < tracking->num_levels; ++p) out << ',' << tracking->level_slack[p];
     for (int i = 0; i < 3; ++i) out << ',' << tracking->ee_cmd_twist[i];
     for (int i = 0; i < 3; ++i) out << ',' << tracking->ee_ref_twist[i];

@@ -151,8 +151,10 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
 
   const long ticks = static_cast<long>(std::ceil(duration_s / sim.controlPeriod_s() - 1e-9));
   std::vector<double> tick_us, tick_cpu_us;
+  std::vector<int> tick_qp_iterations;  // the HQP's work, per tick (0 without an HQP)
   tick_us.reserve(ticks);
   tick_cpu_us.reserve(ticks);
+  tick_qp_iterations.reserve(ticks);
   control::JointCommand command;
   double drift_xy_m = 0.0;
   double tilt_max_rad = 0.0;
@@ -176,6 +178,8 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
     controller->compute(state, op, command);
     tick_us.push_back(seconds(Clock::now() - t0) * 1e6);
     tick_cpu_us.push_back(threadCpuTime_us() - cpu0_us);
+    tick_qp_iterations.push_back(controller->tracking() ? controller->tracking()->qp_iterations
+                                                        : 0);
     const LimitTick& limit_tick = limit_metrics.update(sim, state, command, controller->tracking());
     const LocoTick& loco_tick =
         loco_metrics.update(locoTickInput(sim, state, op, controller->tracking(), hand));
@@ -233,6 +237,15 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
   const auto slowest = std::max_element(tick_cpu_us.begin(), tick_cpu_us.end());
   m["tick_cpu_us_max_at_s"] =
       slowest == tick_cpu_us.end() ? 0.0 : (slowest - tick_cpu_us.begin()) * sim.controlPeriod_s();
+  // The solver's share of the slowest tick: a slow tick with few iterations was not the HQP's.
+  m["hqp_iterations_at_slowest_tick"] =
+      slowest == tick_cpu_us.end() ? 0 : tick_qp_iterations[slowest - tick_cpu_us.begin()];
+  const auto busiest = std::max_element(tick_qp_iterations.begin(), tick_qp_iterations.end());
+  m["hqp_iterations_max"] = busiest == tick_qp_iterations.end() ? 0 : *busiest;
+  m["hqp_iterations_max_at_s"] =
+      busiest == tick_qp_iterations.end()
+          ? 0.0
+          : (busiest - tick_qp_iterations.begin()) * sim.controlPeriod_s();
   m["torque_clipped_ticks"] = sc.torque_clipped_ticks;
   m["nonfinite_state_ticks"] = cc.nonfinite_state_ticks;
   m["qp_fallback_ticks"] = cc.qp_fallback_ticks;

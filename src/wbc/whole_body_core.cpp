@@ -221,6 +221,8 @@ void WholeBodyCore::writeDiagnostics(qp::HqpStatus status, bool solved, int firs
   tracking_.qp_status = qp::toString(status);
   tracking_.qp_failed_level = first_unsolved;
   const auto& diagnostics = solver_.diagnostics();
+  tracking_.qp_iterations = 0;
+  for (const qp::LevelDiagnostics& level : diagnostics) tracking_.qp_iterations += level.iterations;
   for (int p = 0; p < tracking_.num_levels; ++p) {
     tracking_.level_slack[p] =
         std::hypot(diagnostics[p].eq_residual_norm, diagnostics[p].slack_norm);

@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <string>
 #include <nlohmann/json.hpp>
 
 #include "quadarm/qp/hqp_problem_file.h"
@@ -149,6 +151,47 @@ TEST(CliTest, ShortRunWritesMetricsAndLogAndChecksExpectations) {
 }
 
 }  // namespace
+
+TEST(CliTest, TheHqpsWorkPerTickIsLoggedAndItsLargestReported) {
+  // A trunk push makes the HQP work (the ticks of a quiet stand take none); the budget
+  // (CoreConfig::qp_iteration_budget, 400) bounds it. The metric is the log column's maximum,
+  // at the time the log says.
+  const std::string scenario =
+      write("wbc.yaml",
+            "format_version: 1\nname: wbc\nscene: flat\nduration_s: 0.3\n"
+            "initial: {mode: manipulation}\ncontroller: {type: wbc}\ntimeline:\n"
+            "  - {at_s: 0.05, for_s: 0.1, push: {body: trunk, force_N: [-100, 0, 0]}}\n");
+  const std::string metrics = tempPath("wbc.json"), log = tempPath("wbc.csv");
+  const Result r = runCli("run " + scenario + " --headless --metrics " + metrics + " --log " + log);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(metrics);
+  const auto m = nlohmann::json::parse(in);
+  std::ifstream csv(log);
+  std::string header;
+  std::getline(csv, header);
+  int column = 0;
+  {
+    std::stringstream names(header);
+    std::string name;
+    while (std::getline(names, name, ',') && name != "hqp_iterations") ++column;
+    ASSERT_EQ(name, "hqp_iterations");
+  }
+  int most = -1;
+  double most_at_s = -1.0;
+  for (std::string line; std::getline(csv, line);) {
+    std::stringstream cells(line);
+    std::string cell, t;
+    std::getline(cells, t, ',');
+    for (int c = 1; c <= column; ++c) std::getline(cells, cell, ',');
+    if (std::stoi(cell) > most) most = std::stoi(cell), most_at_s = std::stod(t);
+  }
+  EXPECT_GT(most, 0);
+  EXPECT_LE(most, 400);
+  EXPECT_EQ(m["hqp_iterations_max"].get<int>(), most);
+  EXPECT_NEAR(m["hqp_iterations_max_at_s"].get<double>(), most_at_s, 1e-9);
+  EXPECT_GE(m["hqp_iterations_at_slowest_tick"].get<int>(), 0);
+  EXPECT_LE(m["hqp_iterations_at_slowest_tick"].get<int>(), most);
+}
 
 TEST(CliTest, DumpHqpWritesReplayableProblemFiles) {
   const std::string scenario =

@@ -134,6 +134,7 @@ TEST(CsvLogTest, OtherControllersHaveNoTrottingColumns) {
   EXPECT_EQ(t.row.size(), t.header.size());
   EXPECT_TRUE(t.has("ee_at_boundary"));
   EXPECT_TRUE(t.has("payload_est_kg"));
+  EXPECT_TRUE(t.has("hqp_iterations"));
   EXPECT_FALSE(t.has("gait_mode"));
   EXPECT_FALSE(t.has("com_x_m"));
   EXPECT_FALSE(t.has("arm_target"));

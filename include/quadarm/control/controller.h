@@ -53,6 +53,9 @@ struct TrackingDiagnostics {
   bool qp_solved = true;  // the whole-body QP solved this tick (false: the fallback acted)
   const char* qp_status = "Solved";  // the solver's status name (static storage)
   int qp_failed_level = -1;          // first level that did not solve (0-based), -1 when all did
+  // Active-set iterations the HQP spent this tick, all levels (its deterministic work; the
+  // budget is CoreConfig::qp_iteration_budget).
+  int qp_iterations = 0;
 
   // The HQP's levels this tick: names (static storage while the controller lives) and the slack
   // norm each level needed (|max(0, D y - f)| in its scaled rows; docs/wbc.md).
