@@ -183,5 +183,72 @@ TEST(ManipulationControllerTest, ASolveStoppedBelowTheLimitLevelsIsUsedAndCounte
   EXPECT_GT(fallback_seen, 0);
 }
 
+// The slew bound's bookkeeping in the core (CoreConfig::torque_step_max_frac): a solved tick's
+// step is held within the bound and counted when the bound holds it; the held fallback's step is
+// not counted; after a damped fallback there is no last torque to bound from;
+// and a hand-over (continueFrom) bounds the first tick from the torque it is given.
+double largestStepFrac(const control::JointCommand::JointVector& a,
+                       const control::JointCommand::JointVector& b) {
+  double frac = 0.0;
+  for (int j = 0; j < control::kNumJoints; ++j) {
+    frac = std::max(frac, std::abs(a[j] - b[j]) / robot().limits(j).tau_max_Nm);
+  }
+  return frac;
+}
+
+TEST(ManipulationControllerTest, TheSlewBoundIsCountedOnSolvedTicksAndLiftedAfterADampedFallback) {
+  ManipulationConfig config;
+  config.fallback_hold_ticks = 1;
+  const double bound = config.torque_step_max_frac;
+  ASSERT_GT(bound, 0.0);
+  ManipulationController controller(robot(), config);
+  control::RobotState stand;
+  stand.q = robot().standPose();
+  controller.reset(stand);
+  control::JointCommand command;
+  const control::OperatorCommand op;
+  controller.compute(stand, op, command);
+  const control::JointCommand::JointVector tau_stand = command.tau_ff_Nm;
+  ASSERT_EQ(controller.counters().torque_step_bound_ticks, 0);
+
+  // The trunk dropping at 0.5 m/s: braking it needs far more than 9 % of a limit at once.
+  control::RobotState falling = stand;
+  falling.v[2] = -0.5;
+  controller.compute(falling, op, command);
+  ASSERT_TRUE(controller.tracking()->qp_solved);
+  EXPECT_EQ(controller.counters().torque_step_bound_ticks, 1);
+  EXPECT_NEAR(largestStepFrac(command.tau_ff_Nm, tau_stand), bound, 1e-6);
+  const control::JointCommand::JointVector tau_bounded = command.tau_ff_Nm;
+
+  // A failing solve: the held solution's torque at this state, not counted.
+  controller.solverSettings().qp.max_iterations = 0;
+  controller.solverSettings().warm_start = false;
+  control::RobotState spinning = falling;
+  spinning.v[6 + control::kFirstArmJoint] = 1.5;  // the limit rows now need iterations
+  controller.compute(spinning, op, command);
+  ASSERT_FALSE(controller.tracking()->qp_solved);
+  EXPECT_EQ(controller.counters().torque_step_bound_ticks, 1);
+  EXPECT_NE(controller.core().lastTorque(), nullptr);
+  controller.compute(spinning, op, command);  // persisting: damped, the driver's PD
+  EXPECT_GT(command.kp_Nm_rad.minCoeff(), 0.0);
+  EXPECT_EQ(controller.core().lastTorque(), nullptr);
+
+  // Solving again: nothing to bound from, so the first torque is the plan's, in one step.
+  controller.solverSettings().qp.max_iterations = config.qp_max_iterations;
+  controller.compute(falling, op, command);
+  ASSERT_TRUE(controller.tracking()->qp_solved);
+  EXPECT_EQ(controller.counters().torque_step_bound_ticks, 1);
+  EXPECT_GT(largestStepFrac(command.tau_ff_Nm, tau_bounded), bound);
+
+  // A hand-over from another controller's last torque: the first tick steps from it.
+  ManipulationController next(robot(), config);
+  next.reset(falling);
+  next.continueFrom(controller.lastSolution(), &tau_stand);
+  next.compute(falling, op, command);
+  ASSERT_TRUE(next.tracking()->qp_solved);
+  EXPECT_LE(largestStepFrac(command.tau_ff_Nm, tau_stand), bound + 1e-9);
+  EXPECT_EQ(next.counters().torque_step_bound_ticks, 1);
+}
+
 }  // namespace
 }  // namespace quadarm::wbc
