@@ -74,16 +74,16 @@ double EeGovernor::speedScaleFor(const EeGovernorInput& in) const {
   const double usage = x.cwiseQuotient(limit).cwiseAbs().maxCoeff();
   if (!std::isfinite(usage)) return 0.0;
   double scale = usage <= limits_.speed_margin ? 1.0 : limits_.speed_margin / usage;
-  // The holding torques: at scale s, |tau_i| grows at s * sign(tau_i) (dtau_i/dx) x. A creep of
-  // 0.1 % of the bound per second keeps round-off from freezing a twist that barely loads it.
+  // The holding torques: at scale s, |tau_i| grows at s * sign(tau_i) (dtau_i/dx) x, allowed
+  // gain (bound - |tau_i|), nothing at or past the bound. A growth under 1e-6 of the bound per
+  // second is round-off of a twist that does not load the joint, and does not freeze it.
   for (int i = 0; i < 6; ++i) {
     const double bound = in.hold_torque_max_Nm[i];
     if (!std::isfinite(bound)) continue;
     const double tau = in.hold_torque_Nm[i];
     const double growth = std::copysign(1.0, tau) * in.hold_torque_rate.row(i).dot(x);
-    const double allowed =
-        limits_.hold_torque_gain_1_s * std::max(0.0, bound - std::abs(tau)) + 1e-3 * bound;
-    if (growth > allowed / scale) scale = allowed / growth;
+    const double allowed = limits_.hold_torque_gain_1_s * std::max(0.0, bound - std::abs(tau));
+    if (growth > 1e-6 * bound && growth * scale > allowed) scale = allowed / growth;
   }
   return std::isfinite(scale) ? scale : 0.0;
 }

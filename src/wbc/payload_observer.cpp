@@ -107,7 +107,7 @@ void PayloadObserver::remember(const model::RobotDynamics& dyn, const model::Vec
 }
 
 double PayloadObserver::massKg() const {
-  return -wrench_[2] / kGravity_m_s2;
+  return std::max(0.0, -wrench_[2] / kGravity_m_s2);  // not -0 for an empty hand
 }
 
 Eigen::Vector3d PayloadObserver::loadPosition_m(const Eigen::Vector3d& site_m) const {

@@ -7,9 +7,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
-#include <nlohmann/json.hpp>
 
 #include "quadarm/qp/hqp_problem_file.h"
 
@@ -153,9 +153,9 @@ TEST(CliTest, ShortRunWritesMetricsAndLogAndChecksExpectations) {
 }  // namespace
 
 TEST(CliTest, TheHqpsWorkPerTickIsLoggedAndItsLargestReported) {
-  // A trunk push makes the HQP work (the ticks of a quiet stand take none); the budget
-  // (CoreConfig::qp_iteration_budget, 400) bounds it. The metric is the log column's maximum,
-  // at the time the log says.
+  // A trunk push makes the HQP work, where the quiet stand before it took no iteration; the
+  // budget (CoreConfig::qp_iteration_budget, 400) bounds it. The metric is the log column's
+  // maximum, at the time the log says.
   const std::string scenario =
       write("wbc.yaml",
             "format_version: 1\nname: wbc\nscene: flat\nduration_s: 0.3\n"
@@ -176,7 +176,7 @@ TEST(CliTest, TheHqpsWorkPerTickIsLoggedAndItsLargestReported) {
     while (std::getline(names, name, ',') && name != "hqp_iterations") ++column;
     ASSERT_EQ(name, "hqp_iterations");
   }
-  int most = -1;
+  int most = -1, quiet_most = -1;
   double most_at_s = -1.0;
   for (std::string line; std::getline(csv, line);) {
     std::stringstream cells(line);
@@ -184,7 +184,10 @@ TEST(CliTest, TheHqpsWorkPerTickIsLoggedAndItsLargestReported) {
     std::getline(cells, t, ',');
     for (int c = 1; c <= column; ++c) std::getline(cells, cell, ',');
     if (std::stoi(cell) > most) most = std::stoi(cell), most_at_s = std::stod(t);
+    if (std::stod(t) < 0.05) quiet_most = std::max(quiet_most, std::stoi(cell));
   }
+  EXPECT_EQ(quiet_most, 0);
+  EXPECT_GE(most_at_s, 0.05);
   EXPECT_GT(most, 0);
   EXPECT_LE(most, 400);
   EXPECT_EQ(m["hqp_iterations_max"].get<int>(), most);

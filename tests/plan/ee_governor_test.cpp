@@ -122,14 +122,23 @@ TEST(EeGovernorTest, AHoldingTorqueNearsItsBoundAndNeverPassesIt) {
     f.run(1);
     tau_max = std::max(tau_max, torque());
   }
-  // The creep of 0.1 % of the bound a second allows 0.1 Nm in 5 s; the approach is at 3/s.
-  EXPECT_LE(tau_max, kBound_Nm + 0.1);
+  // The approach is exponential, at 3/s: it never passes the bound.
+  EXPECT_LE(tau_max, kBound_Nm);
   EXPECT_GT(torque(), kBound_Nm - 0.05);
-  // Down unloads it: not refused (the speed limit allows 0.1 m/s here).
+  // Down unloads it: not refused (the speed limit allows 0.1 m/s here); sideways does not load
+  // it: not refused either, even at the bound.
   f.in.twist_cmd[2] = -0.1;
   f.in.hold_torque_Nm[1] = torque();
   f.run(1);
   EXPECT_EQ(f.gov.speedScale(), 1.0);
+  f.in.twist_cmd << 0.0, 0.1, 0.0, 0.0, 0.0, 0.0;
+  f.in.hold_torque_Nm[1] = kBound_Nm;
+  f.run(1);
+  EXPECT_EQ(f.gov.speedScale(), 1.0);
+  // Up at the bound: refused entirely.
+  f.in.twist_cmd << 0.0, 0.0, 0.1, 0.0, 0.0, 0.0;
+  f.run(1);
+  EXPECT_EQ(f.gov.speedScale(), 0.0);
 }
 
 TEST(EeGovernorTest, AJoystickStepBecomesARampWithinTheAccelerationLimit) {

@@ -30,10 +30,10 @@ const model::RobotModel& robot() {
 // arm's rows then hold exactly the wrench w(k) at the hand's site on tick k. Returns the estimate
 // after the last tick and the largest mass it read on the way.
 template <typename WrenchOfTick>
-std::pair<PayloadObserver::Wrench, double> observe(WrenchOfTick w, int ticks) {
+std::pair<PayloadObserver::Wrench, double> observe(WrenchOfTick w, int ticks,
+                                                   PayloadObserverParams params = {}) {
   model::RobotDynamics dyn(robot());
   dyn.update(robot().standPose(), model::VectorV::Zero());
-  PayloadObserverParams params;
   params.enabled = true;
   PayloadObserver observer(params);
   const model::VectorV v = model::VectorV::Zero();
@@ -48,17 +48,25 @@ std::pair<PayloadObserver::Wrench, double> observe(WrenchOfTick w, int ticks) {
   return {observer.wrench(), mass_max_kg};
 }
 
-PayloadObserver::Wrench observeAtRest(const PayloadObserver::Wrench& w, int ticks) {
-  return observe([&](int) { return w; }, ticks).first;
+PayloadObserver::Wrench observeAtRest(const PayloadObserver::Wrench& w, int ticks,
+                                      PayloadObserverParams params = {}) {
+  return observe([&](int) { return w; }, ticks, params).first;
 }
 
 TEST(PayloadObserverTest, ConvergesToALoadsWrenchThroughItsLowPass) {
   PayloadObserver::Wrench load = PayloadObserver::Wrench::Zero();
   load[2] = -15.0;                  // 1.53 kg
   load.segment<2>(3) << 0.6, -0.9;  // a lever of 7 cm, within the 15 cm believed
-  // Not before about one time constant (0.15 s = 75 ticks: at most 1 - 1/e of the way), and
-  // all the way after 6 s.
-  EXPECT_GT((observeAtRest(load, 76) - load).norm(), std::exp(-1.0) * load.norm() * (1 - 1e-9));
+  // The low-pass alone (the rate limit and the fit's damping out of the way): one time constant,
+  // 0.15 s = 75 updates after the first tick that only remembers, is 1 - (1 - alpha)^75 of the way.
+  PayloadObserverParams low_pass_only;
+  low_pass_only.max_rate_kg_s = 1e9;
+  low_pass_only.fit_damping = 1e-12;
+  const double alpha = 0.002 / (low_pass_only.time_constant_s + 0.002);
+  const double expected = 1.0 - std::pow(1.0 - alpha, 75);
+  EXPECT_LT((observeAtRest(load, 76, low_pass_only) - expected * load).norm(), 1e-6 * load.norm());
+  // With the rate limit (2 kg/s): slower, and all the way after 6 s.
+  EXPECT_GT((observeAtRest(load, 76) - load).norm(), (1.0 - expected) * load.norm());
   EXPECT_LT((observeAtRest(load, 3000) - load).norm(), 1e-6 * load.norm());
 }
 
@@ -77,13 +85,13 @@ TEST(PayloadObserverTest, AHandPushedUpOrALeverBeyondTheLoadsIsNotBelieved) {
 }
 
 TEST(PayloadObserverTest, APushOnTheHandIsNotTakenForALoad) {
-  // 25 N down for 0.1 s (50 ticks), then nothing: at 2 kg/s the estimate reads at most 0.2 kg
-  // on the way and forgets it.
+  // 25 N down for 0.1 s (50 ticks), then nothing: the 2 kg/s ramp reaches 0.2 kg, and after the
+  // low-pass the estimate reads under 0.1 kg on the way, and forgets it.
   PayloadObserver::Wrench push = PayloadObserver::Wrench::Zero();
   push[2] = -25.0;
   const auto [after, mass_max_kg] =
       observe([&](int k) { return k < 50 ? push : PayloadObserver::Wrench::Zero(); }, 1500);
-  EXPECT_LE(mass_max_kg, 0.2 + 1e-9);
+  EXPECT_LE(mass_max_kg, 0.1);
   EXPECT_GT(mass_max_kg, 0.02);  // it did see it
   EXPECT_LT(after.norm(), 1e-6);
 }

@@ -32,7 +32,7 @@ struct PayloadObserverParams {
   // Before it, the fit's mass changes by at most this (kg/s; the moment in proportion): a load is
   // there to stay, a push on the hand is not. A 25 N push down for 0.1 s, believed at the low-pass
   // alone, read as 1.1 kg and held j2 at its limit lifting it after the push had gone
-  // (manip_soak seed 4); at 2 kg/s it reads as 0.2 kg, and 2 kg is learned in about 1.2 s.
+  // (manip_soak seed 4); at 2 kg/s it reads under 0.1 kg, and 2 kg is learned in about 1.2 s.
   double max_rate_kg_s = 2.0;
   double max_mass_kg = 3.0;   // the heaviest load it will believe in
   double max_lever_m = 0.15;  // the load's furthest distance from the hand's site
