@@ -1,18 +1,16 @@
 #include "quadarm/wbc/arm_holding_torque.h"
 
-#include <string>
-
 #include <Eigen/Geometry>
+
+#include "quadarm/control/robot_state.h"
 
 namespace quadarm::wbc {
 
 ArmHoldingTorqueModel::ArmHoldingTorqueModel(const model::RobotModel& model) : model_(model) {
-  const mjModel& m = model.mj();
+  // RobotModel checked the layout: the free joint first, then the 18 hinges in order.
   for (int i = 0; i < 6; ++i) {
-    const std::string name = "arm_j" + std::to_string(i + 1);
-    joint_[i] = mj_name2id(&m, mjOBJ_JOINT, name.c_str());
-    if (joint_[i] < 0) throw model::ModelError(model.path() + ": joint '" + name + "' not found");
-    body_[i] = m.jnt_bodyid[joint_[i]];
+    joint_[i] = 1 + control::kFirstArmJoint + i;
+    body_[i] = model.mj().jnt_bodyid[joint_[i]];
   }
 }
 

@@ -75,6 +75,7 @@ void PayloadObserver::update(const model::RobotDynamics& dyn, const model::Vecto
 }
 
 void PayloadObserver::applyTo(model::RobotDynamics& dyn, const model::VectorV& v) const {
+  if (!params_.enabled) return;  // no estimate: the model's quantities as they are
   dyn.h.noalias() -= dyn.J_ee.transpose() * wrench_;
   const double load_kg = massKg();
   if (!(load_kg > 0.0)) return;
@@ -97,7 +98,7 @@ void PayloadObserver::applyTo(model::RobotDynamics& dyn, const model::VectorV& v
 
 void PayloadObserver::remember(const model::RobotDynamics& dyn, const model::VectorV& h_model,
                                const model::VectorV& v,
-                               const Eigen::Matrix<double, 18, 1>& tau_Nm) {
+                               const control::JointCommand::JointVector& tau_Nm) {
   if (!params_.enabled) return;
   M_arm_last_ = dyn.M.middleRows<6>(kArmV);
   h_arm_last_ = h_model.segment<6>(kArmV);

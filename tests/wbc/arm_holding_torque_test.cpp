@@ -12,11 +12,12 @@
 
 #include "../model/test_configurations.h"
 #include "quadarm/wbc/arm_holding_torque.h"
+#include "quadarm/wbc/var_layout.h"
 
 namespace quadarm::wbc {
 namespace {
 
-constexpr int kArmV = 18;  // first arm row of v
+constexpr int kArmV = VarLayout::jointVdot(control::kFirstArmJoint);  // first arm row of v
 
 const model::RobotModel& robot() {
   static const model::RobotModel model(std::string(QUADARM_MODELS_DIR) + "/quadarm.xml");

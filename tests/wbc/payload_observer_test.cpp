@@ -18,7 +18,7 @@
 namespace quadarm::wbc {
 namespace {
 
-constexpr int kArmV = 18;
+constexpr int kArmV = VarLayout::jointVdot(control::kFirstArmJoint);  // first arm row of v
 const std::string kModels = QUADARM_MODELS_DIR;
 
 const model::RobotModel& robot() {
@@ -41,7 +41,7 @@ std::pair<PayloadObserver::Wrench, double> observe(WrenchOfTick w, int ticks,
   for (int k = 0; k < ticks; ++k) {
     observer.update(dyn, v, 0.002);
     mass_max_kg = std::max(mass_max_kg, observer.massKg());
-    Eigen::Matrix<double, 18, 1> tau = Eigen::Matrix<double, 18, 1>::Zero();
+    control::JointCommand::JointVector tau = control::JointCommand::JointVector::Zero();
     tau.tail<6>() = dyn.h.segment<6>(kArmV) - dyn.J_ee.middleCols<6>(kArmV).transpose() * w(k);
     observer.remember(dyn, dyn.h, v, tau);
   }
@@ -110,7 +110,7 @@ TEST(PayloadObserverTest, TheLoadedCentreOfMassMovesAsItsLinearMomentumRowsSay) 
   PayloadObserverParams params;
   params.enabled = true;
   PayloadObserver observer(params);
-  Eigen::Matrix<double, 18, 1> tau = Eigen::Matrix<double, 18, 1>::Zero();
+  control::JointCommand::JointVector tau = control::JointCommand::JointVector::Zero();
   tau.tail<6>() = dyn.h.segment<6>(kArmV) - dyn.J_ee.middleCols<6>(kArmV).transpose() * load;
   for (int k = 0; k < 3000; ++k) {
     observer.update(dyn, model::VectorV::Zero(), 0.002);

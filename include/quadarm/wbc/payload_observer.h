@@ -22,7 +22,9 @@
 // load's mass to the CoM the safe set keeps over the feet (applyTo).
 #include <Eigen/Core>
 
+#include "quadarm/control/joint_command.h"
 #include "quadarm/model/robot_dynamics.h"
+#include "quadarm/wbc/var_layout.h"
 
 namespace quadarm::wbc {
 
@@ -59,7 +61,7 @@ class PayloadObserver {
   // After tick k's command: the eq. (11) torque the joints get until the next tick (constant
   // over the period). h_model: the model's h at tick k (without the estimate).
   void remember(const model::RobotDynamics& dyn, const model::VectorV& h_model,
-                const model::VectorV& v, const Eigen::Matrix<double, 18, 1>& tau_Nm);
+                const model::VectorV& v, const control::JointCommand::JointVector& tau_Nm);
   // The joints were not driven by a known torque this tick (the damped fallback, the guard): the
   // next update keeps the estimate.
   void forgetLastTick() { have_last_ = false; }
@@ -78,7 +80,7 @@ class PayloadObserver {
   const PayloadObserverParams& params() const { return params_; }
 
  private:
-  static constexpr int kArmV = 18;  // first arm row of v (6 base + 12 leg joints)
+  static constexpr int kArmV = VarLayout::jointVdot(control::kFirstArmJoint);  // first arm row of v
   PayloadObserverParams params_;
   Wrench slewed_ = Wrench::Zero();  // the fit, rate-limited
   Wrench wrench_ = Wrench::Zero();  // the estimate: slewed_, low-passed
