@@ -103,6 +103,8 @@ void CsvLog::writeHeader() {
     out << ",arm_target,ee_sim_x_m,ee_sim_y_m,ee_sim_z_m,ee_dev_m";
     for (int f = 0; f < control::kNumFeet; ++f)
       out << ",ground_normal_err_" << model::kFootNames[f] << "_rad";
+    for (int f = 0; f < control::kNumFeet; ++f)
+      out << ",stance_slip_" << model::kFootNames[f] << "_m";
   }
   out << '\n';
 }
@@ -171,6 +173,7 @@ void CsvLog::write(const control::RobotState& state, const control::JointCommand
       position(loco.ee_sim_m);
       out << ',' << loco.ee_dev_m;
       for (double err : loco.ground_normal_err_rad) out << ',' << err;
+      for (double slip : loco.stance_slip_m) out << ',' << slip;
     }
   }
   out << '\n';

@@ -182,6 +182,7 @@ const LocoTick& LocoMetrics::update(const LocoTickInput& in) {
         stance_slip_m_[f] += in.foot_slide_m_s[f] * dt_s_;
         stance_slip_max_m_ = std::max(stance_slip_max_m_, stance_slip_m_[f]);
       }
+      tick_.stance_slip_m[f] = stance_slip_m_[f];
     }
     stance_prev_ = in.stance;
   }

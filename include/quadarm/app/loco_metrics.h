@@ -98,6 +98,9 @@ struct LocoTick {
   // The angle between each stance foot's true and estimated ground normals while it touches the
   // ground (rad); 0 otherwise.
   std::array<double, control::kNumFeet> ground_normal_err_rad{};
+  // Each foot's sliding path so far in its current stance phase (m): what stance_slip_max_m is
+  // the largest of.
+  std::array<double, control::kNumFeet> stance_slip_m{};
 };
 
 // Reads one tick's inputs: the base from `state` (what the controller saw), contacts and sliding
