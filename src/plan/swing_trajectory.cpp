@@ -18,6 +18,10 @@ Blend quinticBlend(double phi) {
 SwingTrajectory::SwingTrajectory(const SwingParams& params) : params_(params) {
   detail::requireNonNegative("SwingParams.swing_height_m", params.swing_height_m);
   detail::requireNonNegative("SwingParams.touchdown_depth_m", params.touchdown_depth_m);
+  const double e = params.horizontal_end_phase;
+  if (!(e > 0.0 && e <= 1.0)) {
+    detail::failParam("SwingParams.horizontal_end_phase", "a finite value in (0, 1]", e);
+  }
 }
 
 bool SwingTrajectory::start(const Eigen::Vector3d& liftoff_m, const Eigen::Vector3d& foothold_m,
@@ -37,11 +41,13 @@ bool SwingTrajectory::start(const Eigen::Vector3d& liftoff_m, const Eigen::Vecto
 SwingSample SwingTrajectory::sample(double phi) const {
   const double T = duration_s_;
   SwingSample out;
-  const Blend h = quinticBlend(phi);
+  // Horizontally over u = phi / e: du/dt = 1 / (e T).
+  const double Th = params_.horizontal_end_phase * T;
+  const Blend h = quinticBlend(phi / params_.horizontal_end_phase);
   const Eigen::Vector2d delta = foothold_.head<2>() - liftoff_.head<2>();
   out.pos_m.head<2>() = liftoff_.head<2>() + delta * h.s;
-  out.vel_m_s.head<2>() = delta * (h.ds / T);
-  out.acc_m_s2.head<2>() = delta * (h.dds / (T * T));
+  out.vel_m_s.head<2>() = delta * (h.ds / Th);
+  out.acc_m_s2.head<2>() = delta * (h.dds / (Th * Th));
 
   // Each half runs the blend over u = 2 phi (rise) or 2 phi - 1 (descent): du/dt = 2 / T.
   const bool rising = phi < 0.5;

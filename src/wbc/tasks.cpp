@@ -369,13 +369,38 @@ void updateBaseSafeSetTask(const model::RobotDynamics& dyn, const model::VectorV
     task.f[11] = k * (params.yaw_max_rad + predicted);
   }
 
-  // CoM projection inside the support polygon of four stance feet, edges counter-clockwise
-  // FL -> HL -> HR -> FR, each with its inward normal n: n.(p + pd T + pdd T^2/2 - c) >= margin.
-  if (stance < kNumFeet) return;
-  constexpr int kCcw[kNumFeet] = {0, 2, 3, 1};
   const double inv_m = 1.0 / dyn.mass_kg;
   const Eigen::Vector2d p = dyn.com_pos_m.head<2>();
   const Eigen::Vector2d pd = dyn.com_vel_m_s.head<2>();
+  // Capture point: along each heading axis u, +-u.(xi + xid T - centre) <= xi_max with
+  // xid = pd + pdd / omega, so +-u.pdd <= omega ((xi_max -+ u.(xi - centre)) / T -+ u.pd).
+  const double omega = params.capture_omega_1_s;
+  if (omega > 0.0 && stance > 0) {
+    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+    for (int f = 0; f < kNumFeet; ++f) {
+      if (contacts.stance[f]) centre += dyn.foot_pos_m[f].head<2>() / stance;
+    }
+    const Eigen::Vector2d xi = p + pd / omega - centre;
+    const double c = std::cos(params.capture_yaw_rad), s = std::sin(params.capture_yaw_rad);
+    const Eigen::Vector2d axes[2] = {{c, s}, {-s, c}};
+    for (int i = 0; i < 2; ++i) {
+      if (!(params.capture_max_m[i] > 0.0)) continue;
+      const Eigen::Vector2d& u = axes[i];
+      const Eigen::Matrix<double, 1, L::kNumVdot> row =
+          inv_m * u.transpose() * dyn.A_G.topRows<2>();
+      const double bias = inv_m * u.dot(dyn.Adot_G_v.head<2>());
+      const double max = params.capture_max_m[i];
+      task.D.block<1, L::kNumVdot>(20 + 2 * i, 0) = row;
+      task.f[20 + 2 * i] = omega * ((max - u.dot(xi)) / T - u.dot(pd)) - bias;
+      task.D.block<1, L::kNumVdot>(21 + 2 * i, 0) = -row;
+      task.f[21 + 2 * i] = omega * ((max + u.dot(xi)) / T + u.dot(pd)) + bias;
+    }
+  }
+
+  // CoM projection inside the support polygon of four stance feet, edges counter-clockwise
+  // FL -> HL -> HR -> FR, each with its inward normal n: n.(p + pd T + pdd T^2/2 - c) >= margin.
+  if (stance < kNumFeet || !params.com_over_support) return;
+  constexpr int kCcw[kNumFeet] = {0, 2, 3, 1};
   for (int e = 0; e < kNumFeet; ++e) {
     const Eigen::Vector2d a = dyn.foot_pos_m[kCcw[e]].head<2>();
     const Eigen::Vector2d b = dyn.foot_pos_m[kCcw[(e + 1) % kNumFeet]].head<2>();
@@ -432,8 +457,9 @@ SafeSetRoom baseSafeSetRoom(const model::RobotDynamics& dyn, const Contacts& con
     room.pos[5] = along(off, rate, -params.yaw_max_rad, params.yaw_max_rad);
     room.neg[5] = along(off, -rate, -params.yaw_max_rad, params.yaw_max_rad);
   }
-  // The CoM inside the support polygon of four stance feet, less the margin.
-  if (stance < kNumFeet) return room;
+  // The CoM inside the support polygon of four stance feet, less the margin. (The capture point's
+  // rows are not counted: the trot has them, and the governor's room serves manipulation.)
+  if (stance < kNumFeet || !params.com_over_support) return room;
   constexpr int kCcw[kNumFeet] = {0, 2, 3, 1};
   const Eigen::Vector2d p = dyn.com_pos_m.head<2>();
   for (int i = 0; i < 2; ++i) {

@@ -200,8 +200,10 @@ PointReference TrotStack::swingReference(int foot) const {
   const SwingCorrections& cs = correction_[foot];
   for (int i = 0; i < cs.count; ++i) {
     const SwingCorrection& c = cs.items[i];
-    // delta * blend(u), u = (phase - phase0) / (1 - phase0), with d phase / dt = 1 / T_swing.
-    const double span = 1.0 - c.phase0;
+    // delta * blend(u), u = (phase - phase0) / (end - phase0), with d phase / dt = 1 / T_swing:
+    // done by the swing's horizontal end phase, so that the foot comes down the rest of its way
+    // vertically.
+    const double span = std::max(config_.swing.horizontal_end_phase - c.phase0, 0.05);
     const plan::Blend b = plan::quinticBlend((phase - c.phase0) / span);
     const double rate = 1.0 / (span * swing_[foot].duration_s());  // du/dt
     r.pos_m += c.delta_m * b.s;
@@ -479,6 +481,14 @@ void TrotStack::updateLevels(const TickContext& tick, std::span<qp::Task> levels
   safe_set_.tilt_center_x_rad = std::asin(std::clamp(-z_ref.y(), -1.0, 1.0));
   safe_set_.tilt_center_y_rad = std::asin(std::clamp(z_ref.x(), -1.0, 1.0));
   safe_set_.height_axis = groundNormal();
+  // On two feet the CoM cannot stay over a support polygon; the capture point must stay where
+  // the next step can reach it: within the MPC's ZMP step bound of the stance feet, in the
+  // heading frame. Standing still on four feet, the CoM is kept over them as in manipulation.
+  safe_set_.com_over_support = gait_.mode() == plan::GaitMode::Standing;
+  const plan::LipMpcParams& lip = mpc_.params();
+  safe_set_.capture_omega_1_s = std::sqrt(lip.gravity_m_s2 / lip.com_height_m);
+  safe_set_.capture_max_m = lip.max_step_m;
+  safe_set_.capture_yaw_rad = yaw_ref_rad_;
   for (int f = 0; f < kNumFeet; ++f) {
     if (tick.contacts.stance[f]) {
       foot_ref_[f] = PointReference{};

@@ -219,7 +219,7 @@ TEST(CliTest, DumpHqpWritesReplayableProblemFiles) {
   EXPECT_EQ(problem.levels[0].D.rows(), 40 + 36);  // friction (10 a foot), torque limits
   EXPECT_EQ(problem.levels[1].A.rows(), 12);       // no contact motion
   EXPECT_EQ(problem.levels[2].D.rows(), 36 + 6);   // joint limits, self-collision (6 guards)
-  EXPECT_EQ(problem.levels[3].D.rows(), 20);       // safe set: bands 12, rate bands 8
+  EXPECT_EQ(problem.levels[3].D.rows(), 24);  // safe set: bands 12, rate bands 8, capture point 4
 }
 
 TEST(CliTest, DumpHqpNeedsAnHqpController) {

@@ -23,35 +23,64 @@ constexpr double kAccFdStep_s = 1e-8;
 const Eigen::Vector3d kLiftoff_m{0.10, 0.20, 0.0265};
 const Eigen::Vector3d kFoothold_m{0.25, 0.12, 0.0765};  // 5 cm higher: a step up
 
-SwingTrajectory makeSwing(double depth_m = 0.0) {
+SwingTrajectory makeSwing(double depth_m = 0.0, double horizontal_end_phase = 1.0) {
   SwingParams p;
   p.swing_height_m = 0.09;
   p.touchdown_depth_m = depth_m;
+  p.horizontal_end_phase = horizontal_end_phase;
   SwingTrajectory swing(p);
   EXPECT_TRUE(swing.start(kLiftoff_m, kFoothold_m, kSwingDuration_s));
   return swing;
 }
 
+// Each finite-difference test runs with the horizontal move over the whole swing and ending early.
+constexpr double kHorizontalEndPhases[] = {1.0, 0.85};
+
 TEST(SwingTrajectory, VelocityIsTheTimeDerivativeOfPosition) {
-  const SwingTrajectory swing = makeSwing(0.01);
-  for (int i = 1; i < 300; ++i) {
-    const double t = kSwingDuration_s * i / 300.0;
-    const Eigen::Vector3d fd =
-        (swing.sampleAt(t + kFdStep_s).pos_m - swing.sampleAt(t - kFdStep_s).pos_m) /
-        (2.0 * kFdStep_s);
-    EXPECT_LT((fd - swing.sampleAt(t).vel_m_s).norm(), 1e-6) << "t = " << t;
+  for (double end_phase : kHorizontalEndPhases) {
+    const SwingTrajectory swing = makeSwing(0.01, end_phase);
+    for (int i = 1; i < 300; ++i) {
+      const double t = kSwingDuration_s * i / 300.0;
+      const Eigen::Vector3d fd =
+          (swing.sampleAt(t + kFdStep_s).pos_m - swing.sampleAt(t - kFdStep_s).pos_m) /
+          (2.0 * kFdStep_s);
+      EXPECT_LT((fd - swing.sampleAt(t).vel_m_s).norm(), 1e-6) << "t = " << t;
+    }
   }
 }
 
 TEST(SwingTrajectory, AccelerationIsTheTimeDerivativeOfVelocity) {
-  const SwingTrajectory swing = makeSwing(0.01);
-  for (int i = 1; i < 300; ++i) {
-    const double t = kSwingDuration_s * i / 300.0;
-    const Eigen::Vector3d fd =
-        (swing.sampleAt(t + kAccFdStep_s).vel_m_s - swing.sampleAt(t - kAccFdStep_s).vel_m_s) /
-        (2.0 * kAccFdStep_s);
-    EXPECT_LT((fd - swing.sampleAt(t).acc_m_s2).norm(), 1e-4) << "t = " << t;
+  for (double end_phase : kHorizontalEndPhases) {
+    const SwingTrajectory swing = makeSwing(0.01, end_phase);
+    for (int i = 1; i < 300; ++i) {
+      const double t = kSwingDuration_s * i / 300.0;
+      const Eigen::Vector3d fd =
+          (swing.sampleAt(t + kAccFdStep_s).vel_m_s - swing.sampleAt(t - kAccFdStep_s).vel_m_s) /
+          (2.0 * kAccFdStep_s);
+      EXPECT_LT((fd - swing.sampleAt(t).acc_m_s2).norm(), 1e-4) << "t = " << t;
+    }
   }
+}
+
+TEST(SwingTrajectory, HorizontalMoveEndsAtItsEndPhaseWhileTheFootStillDescends) {
+  const double end_phase = 0.85;
+  const SwingTrajectory swing = makeSwing(0.0, end_phase);
+  for (int i = 0; i <= 15; ++i) {
+    const double phi = end_phase + (1.0 - end_phase) * i / 15.0;
+    const SwingSample s = swing.sample(phi);
+    EXPECT_LT((s.pos_m.head<2>() - kFoothold_m.head<2>()).norm(), 1e-15) << "phi = " << phi;
+    EXPECT_LT(s.vel_m_s.head<2>().norm(), 1e-15) << "phi = " << phi;
+    EXPECT_LT(s.acc_m_s2.head<2>().norm(), 1e-12) << "phi = " << phi;
+  }
+  // Still on its way down after the horizontal end, and horizontally half way at phase e / 2.
+  EXPECT_LT(swing.sample(0.9).vel_m_s.z(), -0.1);
+  EXPECT_GT(swing.sample(0.9).pos_m.z(), kFoothold_m.z() + 1e-3);
+  const Eigen::Vector2d half = 0.5 * (kLiftoff_m + kFoothold_m).head<2>();
+  EXPECT_LT((swing.sample(0.5 * end_phase).pos_m.head<2>() - half).norm(), 1e-15);
+  // Before the end it moves faster than the whole-swing move, by 1 / e at the same blend value.
+  const SwingTrajectory whole = makeSwing(0.0, 1.0);
+  EXPECT_NEAR(swing.sample(0.5 * end_phase).vel_m_s.head<2>().norm(),
+              whole.sample(0.5).vel_m_s.head<2>().norm() / end_phase, 1e-12);
 }
 
 TEST(SwingTrajectory, StartsAtLiftoffAndEndsAtTheFootholdAtRest) {
@@ -134,6 +163,20 @@ TEST(SwingTrajectory, RejectsInvalidParametersWithTheFieldName) {
   p = SwingParams{};
   p.touchdown_depth_m = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(SwingTrajectory{p}, std::invalid_argument);
+  for (double bad : {0.0, -0.2, 1.01, std::numeric_limits<double>::quiet_NaN()}) {
+    p = SwingParams{};
+    p.horizontal_end_phase = bad;
+    try {
+      SwingTrajectory swing(p);
+      FAIL() << "no exception for " << bad;
+    } catch (const std::invalid_argument& e) {
+      const std::string msg = e.what();
+      EXPECT_NE(msg.find("SwingParams.horizontal_end_phase"), std::string::npos) << msg;
+      EXPECT_NE(msg.find("(0, 1]"), std::string::npos) << msg;
+    }
+  }
+  p.horizontal_end_phase = 1.0;
+  EXPECT_NO_THROW(SwingTrajectory{p});
 }
 
 TEST(SwingTrajectory, RefusesABadStartAndKeepsTheLastSwing) {

@@ -631,8 +631,8 @@ TEST(SafeSetTaskTest, RateRowsBoundTheTiltRatesAndTheHeightRate) {
   dyn.update(q, v);
   qp::Task off = makeTask("safe_set", 0, kSafeSetRows);
   updateBaseSafeSetTask(dyn, v, Contacts{}, SafeSetParams{}, off);
-  EXPECT_EQ(off.D.bottomRows<8>().cwiseAbs().sum(), 0.0);
-  EXPECT_EQ(off.f.tail<8>().cwiseAbs().sum(), 0.0);
+  EXPECT_EQ(off.D.middleRows<8>(12).cwiseAbs().sum(), 0.0);
+  EXPECT_EQ(off.f.segment<8>(12).cwiseAbs().sum(), 0.0);
 
   SafeSetParams params;
   params.tilt_rate_max_rad_s = 0.4;
@@ -675,6 +675,82 @@ TEST(SafeSetTaskTest, RateRowsBoundTheTiltRatesAndTheHeightRate) {
   y.segment<3>(3) = R.transpose() * Eigen::Vector3d::UnitZ();  // wdot about world z
   EXPECT_NEAR(task.D.row(18).dot(y), 1.0, 1e-12);
   EXPECT_NEAR(task.D.row(19).dot(y), -1.0, 1e-12);
+}
+
+TEST(SafeSetTaskTest, CapturePointRowsBoundItsPredictionAlongTheHeadingAxes) {
+  // Two diagonal stance feet, the trunk moving at 0.9 m/s and turning, the arm moving. For an
+  // acceleration vdot, each row's room (T / omega)(f - D y) must be the bound less the capture
+  // point's prediction u.(xi + T xid - centre) along its heading axis, with xi = c + cd / omega
+  // and xid = cd + cdd / omega, cdd from finite differences of the CoM velocity over a step of
+  // vdot (mj_integratePos).
+  model::RobotDynamics dyn(robot());
+  const model::VectorQ q = model::withUnitQuaternion(robot().standPose());
+  model::VectorV v = model::VectorV::Zero();
+  v.head<6>() << 0.9, -0.4, 0.05, 0.1, 0.2, 0.5;
+  for (int i = 0; i < control::kNumArmJoints; ++i)
+    v[6 + control::kFirstArmJoint + i] = 0.3 - 0.1 * i;
+  dyn.update(q, v);
+  Contacts contacts;
+  contacts.stance = {true, false, false, true};  // FL and HR
+  SafeSetParams params;
+  qp::Task off = makeTask("safe_set", 0, kSafeSetRows);
+  updateBaseSafeSetTask(dyn, v, contacts, params, off);
+  EXPECT_EQ(off.D.bottomRows<4>().cwiseAbs().sum(), 0.0);  // off by default
+  EXPECT_EQ(off.f.tail<4>().cwiseAbs().sum(), 0.0);
+
+  params.capture_omega_1_s = 4.67;
+  params.capture_max_m = {0.4, 0.35};
+  params.capture_yaw_rad = 0.6;
+  qp::Task task = makeTask("safe_set", 0, kSafeSetRows);
+  updateBaseSafeSetTask(dyn, v, contacts, params, task);
+  model::VectorV vdot = model::VectorV::Zero();
+  vdot.head<6>() << -3.0, 1.0, 0.5, 2.0, -1.0, 0.7;
+  for (int i = 6; i < vdot.size(); ++i) vdot[i] = 0.2 * std::sin(1.3 * i);
+  const double dt = 1e-6;
+  model::RobotDynamics next(robot());
+  stepWith(q, v, vdot, dt, next);
+  const Eigen::Vector2d cdd = (next.com_vel_m_s - dyn.com_vel_m_s).head<2>() / dt;
+  const double w = params.capture_omega_1_s, T = params.lookahead_s;
+  const Eigen::Vector2d centre = 0.5 * (dyn.foot_pos_m[0] + dyn.foot_pos_m[3]).head<2>();
+  const Eigen::Vector2d cd = dyn.com_vel_m_s.head<2>();
+  const Eigen::Vector2d predicted = dyn.com_pos_m.head<2>() + cd / w - centre + T * (cd + cdd / w);
+  VectorY y = VectorY::Zero();
+  y.head<L::kNumVdot>() = vdot;
+  const Eigen::Vector2d axes[2] = {{std::cos(0.6), std::sin(0.6)}, {-std::sin(0.6), std::cos(0.6)}};
+  for (int i = 0; i < 2; ++i) {
+    const double along = axes[i].dot(predicted);
+    EXPECT_NEAR((T / w) * (task.f[20 + 2 * i] - task.D.row(20 + 2 * i).dot(y)),
+                params.capture_max_m[i] - along, 1e-5)
+        << "axis " << i;
+    EXPECT_NEAR((T / w) * (task.f[21 + 2 * i] - task.D.row(21 + 2 * i).dot(y)),
+                params.capture_max_m[i] + along, 1e-5)
+        << "axis " << i;
+  }
+  // Moving at about 0.5 m/s along the heading, the capture point's prediction at constant
+  // velocity is about 0.2 m ahead of the feet's centre: with the bound at 0.1 m the row's room at
+  // y = 0 is negative, and the row needs a deceleration along the heading.
+  EXPECT_GT(axes[0].dot(predicted - T * cdd / w), 0.15);
+  params.capture_max_m = {0.1, 0.35};
+  updateBaseSafeSetTask(dyn, v, contacts, params, task);
+  EXPECT_LT(task.f[20], 0.0);
+  EXPECT_GT(task.f[21], 0.0);
+}
+
+TEST(SafeSetTaskTest, SupportPolygonRowsNeedFourStanceFeetAndComOverSupport) {
+  model::RobotDynamics dyn(robot());
+  dyn.update(model::withUnitQuaternion(robot().standPose()), model::VectorV::Zero());
+  Contacts contacts;
+  contacts.stance.fill(true);
+  SafeSetParams params;
+  qp::Task task = makeTask("safe_set", 0, kSafeSetRows);
+  updateBaseSafeSetTask(dyn, model::VectorV::Zero(), contacts, params, task);
+  EXPECT_GT(task.D.middleRows<4>(6).cwiseAbs().sum(), 0.0);
+  EXPECT_TRUE(std::isfinite(baseSafeSetRoom(dyn, contacts, params).pos[0]));
+  params.com_over_support = false;  // the trot while it steps
+  updateBaseSafeSetTask(dyn, model::VectorV::Zero(), contacts, params, task);
+  EXPECT_EQ(task.D.middleRows<4>(6).cwiseAbs().sum(), 0.0);
+  EXPECT_EQ(task.f.segment<4>(6).cwiseAbs().sum(), 0.0);
+  EXPECT_FALSE(std::isfinite(baseSafeSetRoom(dyn, contacts, params).pos[0]));
 }
 
 TEST(SafeSetTaskTest, TheRoomAlongEachBaseCoordinateIsWhereItsBandsAreMet) {

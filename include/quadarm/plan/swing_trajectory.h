@@ -1,13 +1,14 @@
 #pragma once
 // The reference of one swing foot from lift-off to its foothold, world frame.
 //
-// Horizontally (x, y): p = p_lo + (p_fh - p_lo) s(phi), with the quintic blend
-// s(phi) = phi^3 (10 - 15 phi + 6 phi^2), phi = t / T in [0, 1]: zero velocity and acceleration at
-// lift-off and touchdown. Vertically: the same blend on each half, rising from the lift-off height
-// to the apex max(z_lo, z_fh) + swing height over the first half and descending to
-// z_fh - touchdown_depth over the second, so the vertical velocity and acceleration are zero at
-// lift-off, at the apex (mid-swing) and at touchdown (C2). Velocity and acceleration carry the
-// chain-rule factors 1/T and 1/T^2 (2/T and 4/T^2 on a half).
+// Horizontally (x, y): p = p_lo + (p_fh - p_lo) s(phi / e), with the quintic blend
+// s(u) = u^3 (10 - 15 u + 6 u^2), phi = t / T in [0, 1], e the horizontal end phase (u clamped to
+// [0, 1]): zero velocity and acceleration at lift-off and from phase e on, so that the foot comes
+// down its last part vertically. Vertically: the same blend on each half, rising from the lift-off
+// height to the apex max(z_lo, z_fh) + swing height over the first half and descending to z_fh -
+// touchdown_depth over the second, so the vertical velocity and acceleration are zero at lift-off,
+// at the apex (mid-swing) and at touchdown (C2). Velocity and acceleration carry the chain-rule
+// factors 1/T and 1/T^2 (2/T and 4/T^2 on a half).
 #include <Eigen/Core>
 
 namespace quadarm::plan {
@@ -18,6 +19,10 @@ struct SwingParams {
   // The descent aims this far below the foothold (m), so that a foot that lands late keeps
   // pressing towards the ground instead of hovering; 0 lands exactly on it.
   double touchdown_depth_m = 0.0;
+  // The phase in (0, 1] at which the horizontal move ends. Before 1, a foot that lands early (a
+  // contact sensed late in its swing ends it) lands at rest horizontally: ending at touchdown, a
+  // 0.58 m recovery step landed at phase 0.87 still moving at 0.9 m/s and slid 1.4 cm.
+  double horizontal_end_phase = 1.0;
 };
 
 // Position (m), velocity (m/s), acceleration (m/s^2) of the foot, world frame.
@@ -36,7 +41,7 @@ Blend quinticBlend(double phi);
 class SwingTrajectory {
  public:
   // Throws std::invalid_argument (field, expected, actual) for a non-finite or negative
-  // swing_height_m or touchdown_depth_m.
+  // swing_height_m or touchdown_depth_m, or a horizontal_end_phase outside (0, 1].
   explicit SwingTrajectory(const SwingParams& params = {});
 
   // A new swing at lift-off. duration_s: the swing time (the gait's swing duration); must be

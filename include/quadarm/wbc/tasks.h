@@ -30,8 +30,8 @@ inline constexpr int kJointLimitRows = 2 * control::kNumJoints;                 
 inline constexpr int kSwingForceRows = 3 * control::kNumFeet;                   // 12
 inline constexpr int kPoseRows = 6;
 // Height 2, tilt 4, CoM in the support polygon 4, yaw band 2, tilt rates 4, height rate 2, yaw
-// rate 2.
-inline constexpr int kSafeSetRows = 20;
+// rate 2, capture point 4.
+inline constexpr int kSafeSetRows = 24;
 
 // Rows of different units meet in one level only after scaling, so that no choice of units
 // decides what gives way inside a level (docs/wbc.md, "Scaling"): each inequality row is divided
@@ -188,8 +188,8 @@ void updateJointLimitTask(const model::RobotModel& model, const model::VectorQ& 
 // limits): trunk height within a band, tilt (roll and pitch of the trunk's z axis) within a limit,
 // and the CoM's ground projection inside the stance feet's support polygon shrunk by a margin.
 // Rows: height 2 (scale 1 m/s^2), tilt 4 (1 rad/s^2), CoM 4 (1 m/s^2), yaw band 2, tilt rates 4,
-// height rate 2, yaw rate 2 (zero rows where a band is off). Needs four stance feet; with fewer
-// the CoM rows are zero (the loco-manipulation stacks bring their own).
+// height rate 2, yaw rate 2, capture point 4 (1 m/s^2) (zero rows where a band is off). The CoM
+// rows need four stance feet and com_over_support; the capture point's rows hold on any stance.
 struct SafeSetParams {
   double height_min_m = 0.30;  // trunk origin above the mean stance-foot height
   double height_max_m = 0.47;
@@ -225,6 +225,19 @@ struct SafeSetParams {
   double height_rate_max_m_s = 0.0;
   double yaw_rate_max_rad_s = 0.0;
   double rate_lookahead_s = 0.05;
+  // The CoM over the support polygon when all four feet stand. The trot turns it off while it
+  // steps: its four-foot overlaps (30 ticks a step) are no stance to balance on, and after a
+  // push the rows forced the CoM back over the four feet within a tenth of a second; the trunk
+  // heaved up 4 cm, a knee reached its stop and the stance feet slid 2-3 cm (trot_soak seed 4).
+  bool com_over_support = true;
+  // The capture point xi = c + cd / omega (horizontal; omega = sqrt(g / h) of the LIP) within
+  // capture_max_m of the stance feet's centroid along the axes of the heading capture_yaw_rad,
+  // reached within lookahead_s: xi + xid T <= xi_max, xid = cd + cdd / omega. A capture point
+  // further than the next step can move the ZMP is out of the next footholds' reach: the trot
+  // uses the MPC's step bound. 0: none.
+  Eigen::Vector2d capture_max_m = Eigen::Vector2d::Zero();
+  double capture_omega_1_s = 0.0;
+  double capture_yaw_rad = 0.0;
 };
 void updateBaseSafeSetTask(const model::RobotDynamics& dyn, const model::VectorV& v,
                            const Contacts& contacts, const SafeSetParams& params, qp::Task& task);

@@ -67,7 +67,8 @@ struct TrotConfig : CoreConfig {
   // Lands exactly at the foothold (the stance feet's contact height): aiming below it pressed a
   // foot into the ground before its scheduled touchdown, with a force the controller did not
   // know, which it then took over in one tick.
-  plan::SwingParams swing{0.08, 0.0};
+  // The horizontal move ends at phase 0.85: the feet land at rest even when they land early.
+  plan::SwingParams swing{0.08, 0.0, 0.85};
   PointGains swing_gains{350.0, 37.0};
   PoseGains orientation_gains{0.0, 0.0, 400.0, 40.0};
   MomentumGains momentum_gains;
@@ -158,6 +159,10 @@ struct TrotConfig : CoreConfig {
   // each further replan adds a correction on top (up to kMaxSwingCorrections per swing), from the
   // landing the earlier ones aimed at to the new foothold; with one correction a swing landed
   // where the push's first half sent it.
+  // A correction's horizontal move ends with the swing's, at swing.horizontal_end_phase: ending
+  // at touchdown, a correction begun at phase 0.7 moved the foot at 2.5 m/s 1 cm above the
+  // ground; it landed early, still moving, and slid 1.7 cm before its contact rows stopped it
+  // (trot_soak seed 5).
   double replan_velocity_error_m_s = 0.15;
   double retarget_max_phase = 0.7;
   double velocity_feedback_gain = 0.3;
