@@ -92,7 +92,10 @@ void readTrot(const YamlReader& in, const YAML::Node& node, wbc::TrotConfig& out
   in.requireMap(node, f,
                 {"period_s", "duty_factor", "swing_height_m", "contact_ramp_ticks", "max_step_m",
                  "foot_reach_radius_m", "velocity_weight", "step_weight", "velocity_feedback_gain",
-                 "replan_velocity_error_m_s"});
+                 "replan_velocity_error_m_s", "capture_point_bound"});
+  if (node["capture_point_bound"]) {
+    out.capture_point_bound = in.boolean(node["capture_point_bound"], f + ".capture_point_bound");
+  }
   if (node["replan_velocity_error_m_s"]) {
     out.replan_velocity_error_m_s =
         in.number(node["replan_velocity_error_m_s"], f + ".replan_velocity_error_m_s", 0.01, 100.0);

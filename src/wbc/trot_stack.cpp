@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
+#include <stdexcept>
 
 #include <Eigen/Geometry>
 
@@ -60,6 +62,12 @@ TrotStack::TrotStack(const model::RobotModel& model, const TrotConfig& config)
       terrain_(config_.terrain),
       safe_set_(config_.safe_set),
       arm_(model, config_.arm) {
+  if (!(config_.retarget_max_phase <= config_.swing.horizontal_end_phase - 0.1)) {
+    std::ostringstream msg;
+    msg << "TrotConfig.retarget_max_phase: expected at most swing.horizontal_end_phase - 0.1 = "
+        << config_.swing.horizontal_end_phase - 0.1 << ", got " << config_.retarget_max_phase;
+    throw std::invalid_argument(msg.str());
+  }
   arm_q_ref_ = Eigen::VectorXd::Zero(kNumArmJoints);
   arm_qd_ref_ = Eigen::VectorXd::Zero(kNumArmJoints);
   swing_task_ = makeTask("swing_feet", kSwingFootRows, 0);
@@ -105,6 +113,7 @@ void TrotStack::reset(const model::RobotDynamics& dyn, const model::VectorQ& q) 
     swing_[f].start(dyn.foot_pos_m[f], dyn.foot_pos_m[f], gait_.schedule().swingDuration_s());
   }
   scheduled_touchdown_.fill(false);
+  com_rows_on_ = false;
   correction_.fill(SwingCorrections{});
   touchdown_.fill(TouchdownState{});
   touchdown_event_.fill(0);
@@ -484,9 +493,18 @@ void TrotStack::updateLevels(const TickContext& tick, std::span<qp::Task> levels
   // On two feet the CoM cannot stay over a support polygon; the capture point must stay where
   // the next step can reach it: within the MPC's ZMP step bound of the stance feet, in the
   // heading frame. Standing still on four feet, the CoM is kept over them as in manipulation.
-  safe_set_.com_over_support = gait_.mode() == plan::GaitMode::Standing;
+  if (gait_.mode() != plan::GaitMode::Standing) {
+    com_rows_on_ = false;
+  } else if (!com_rows_on_) {
+    SafeSetParams with_rows = safe_set_;
+    with_rows.com_over_support = true;
+    const SafeSetRoom room = baseSafeSetRoom(dyn, tick.contacts, with_rows);
+    com_rows_on_ = room.pos[0] > 0.0 && room.neg[0] > 0.0 && room.pos[1] > 0.0 && room.neg[1] > 0.0;
+  }
+  safe_set_.com_over_support = com_rows_on_;
   const plan::LipMpcParams& lip = mpc_.params();
-  safe_set_.capture_omega_1_s = std::sqrt(lip.gravity_m_s2 / lip.com_height_m);
+  safe_set_.capture_omega_1_s =
+      config_.capture_point_bound ? std::sqrt(lip.gravity_m_s2 / lip.com_height_m) : 0.0;
   safe_set_.capture_max_m = lip.max_step_m;
   safe_set_.capture_yaw_rad = yaw_ref_rad_;
   for (int f = 0; f < kNumFeet; ++f) {

@@ -94,6 +94,20 @@ TEST(ScenarioTest, WrongType) {
       << msg;
 }
 
+TEST(ScenarioTest, TrotKeysReachTheTrotConfig) {
+  const Scenario s = loadScenario(writeScenario(
+      "trot.yaml",
+      "format_version: 1\nscene: flat\nduration_s: 1\ninitial: {mode: locomanipulation}\n"
+      "controller: {type: wbc, trot: {capture_point_bound: false, swing_height_m: 0.12}}\n"));
+  EXPECT_FALSE(s.controller.trot.capture_point_bound);
+  EXPECT_DOUBLE_EQ(s.controller.trot.swing.swing_height_m, 0.12);
+  EXPECT_TRUE(wbc::TrotConfig{}.capture_point_bound);  // on unless a scenario says otherwise
+  const std::string msg = errorOf(
+      "format_version: 1\nscene: flat\nduration_s: 1\n"
+      "controller: {trot: {capture_point_bound: 3}}\n");
+  EXPECT_NE(msg.find("field 'controller.trot.capture_point_bound'"), std::string::npos) << msg;
+}
+
 TEST(ScenarioTest, ValueOutOfRange) {
   const std::string msg = errorOf(
       "format_version: 1\nscene: flat\nduration_s: 1\ntimeline:\n"

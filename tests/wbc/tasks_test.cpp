@@ -691,7 +691,7 @@ TEST(SafeSetTaskTest, CapturePointRowsBoundItsPredictionAlongTheHeadingAxes) {
     v[6 + control::kFirstArmJoint + i] = 0.3 - 0.1 * i;
   dyn.update(q, v);
   Contacts contacts;
-  contacts.stance = {true, false, false, true};  // FL and HR
+  contacts.stance = {true, true, false, true};  // FL, FR, HR: their centre is not the CoM's
   SafeSetParams params;
   qp::Task off = makeTask("safe_set", 0, kSafeSetRows);
   updateBaseSafeSetTask(dyn, v, contacts, params, off);
@@ -711,7 +711,8 @@ TEST(SafeSetTaskTest, CapturePointRowsBoundItsPredictionAlongTheHeadingAxes) {
   stepWith(q, v, vdot, dt, next);
   const Eigen::Vector2d cdd = (next.com_vel_m_s - dyn.com_vel_m_s).head<2>() / dt;
   const double w = params.capture_omega_1_s, T = params.lookahead_s;
-  const Eigen::Vector2d centre = 0.5 * (dyn.foot_pos_m[0] + dyn.foot_pos_m[3]).head<2>();
+  const Eigen::Vector2d centre =
+      (dyn.foot_pos_m[0] + dyn.foot_pos_m[1] + dyn.foot_pos_m[3]).head<2>() / 3.0;
   const Eigen::Vector2d cd = dyn.com_vel_m_s.head<2>();
   const Eigen::Vector2d predicted = dyn.com_pos_m.head<2>() + cd / w - centre + T * (cd + cdd / w);
   VectorY y = VectorY::Zero();
@@ -727,9 +728,9 @@ TEST(SafeSetTaskTest, CapturePointRowsBoundItsPredictionAlongTheHeadingAxes) {
         << "axis " << i;
   }
   // Moving at about 0.5 m/s along the heading, the capture point's prediction at constant
-  // velocity is about 0.2 m ahead of the feet's centre: with the bound at 0.1 m the row's room at
+  // velocity is well ahead of the feet's centre: with the bound at 0.1 m the row's room at
   // y = 0 is negative, and the row needs a deceleration along the heading.
-  EXPECT_GT(axes[0].dot(predicted - T * cdd / w), 0.15);
+  EXPECT_GT(axes[0].dot(predicted - T * cdd / w), 0.12);
   params.capture_max_m = {0.1, 0.35};
   updateBaseSafeSetTask(dyn, v, contacts, params, task);
   EXPECT_LT(task.f[20], 0.0);
@@ -746,11 +747,23 @@ TEST(SafeSetTaskTest, SupportPolygonRowsNeedFourStanceFeetAndComOverSupport) {
   updateBaseSafeSetTask(dyn, model::VectorV::Zero(), contacts, params, task);
   EXPECT_GT(task.D.middleRows<4>(6).cwiseAbs().sum(), 0.0);
   EXPECT_TRUE(std::isfinite(baseSafeSetRoom(dyn, contacts, params).pos[0]));
-  params.com_over_support = false;  // the trot while it steps
+  params.com_over_support = false;  // the trot while it steps: a four-foot overlap
+  params.capture_omega_1_s = 4.67;
+  params.capture_max_m = {0.4, 0.35};
   updateBaseSafeSetTask(dyn, model::VectorV::Zero(), contacts, params, task);
   EXPECT_EQ(task.D.middleRows<4>(6).cwiseAbs().sum(), 0.0);
   EXPECT_EQ(task.f.segment<4>(6).cwiseAbs().sum(), 0.0);
+  EXPECT_GT(task.D.bottomRows<4>().cwiseAbs().sum(), 0.0);  // the capture point's rows hold
   EXPECT_FALSE(std::isfinite(baseSafeSetRoom(dyn, contacts, params).pos[0]));
+  // Three stance feet: no CoM rows, even with com_over_support.
+  params.com_over_support = true;
+  contacts.stance[2] = false;
+  updateBaseSafeSetTask(dyn, model::VectorV::Zero(), contacts, params, task);
+  EXPECT_EQ(task.D.middleRows<4>(6).cwiseAbs().sum(), 0.0);
+  // No stance foot: no capture point's rows either.
+  contacts.stance.fill(false);
+  updateBaseSafeSetTask(dyn, model::VectorV::Zero(), contacts, params, task);
+  EXPECT_EQ(task.D.bottomRows<4>().cwiseAbs().sum(), 0.0);
 }
 
 TEST(SafeSetTaskTest, TheRoomAlongEachBaseCoordinateIsWhereItsBandsAreMet) {

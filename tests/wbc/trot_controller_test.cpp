@@ -2,6 +2,9 @@
 // at the commanded speed, with the feet actually leaving the ground and the limits kept; a tick
 // that allocates nothing through lift-offs, touchdowns and replans; the chicken head (issue 10):
 // 3 s of trotting forward and back with the hand held at a world point by the arm's IK.
+#include <stdexcept>
+#include <string>
+
 #include <gtest/gtest.h>
 
 #include "alloc_counter.h"
@@ -117,6 +120,24 @@ TEST(TrotControllerTest, ChickenHeadHoldsTheHandAtItsWorldPointWhileTheBaseTrots
   // The same walk with the arm held at its joint angles carries the hand with the base.
   const WalkAroundTheHand joints = walkAroundTheHand(control::ArmTarget::Joints);
   EXPECT_GT(joints.hand_dev_max_m, 0.08);
+}
+
+TEST(TrotControllerTest, RefusesASwingCorrectionThatWouldEndPastTheHorizontalMove) {
+  // A push correction begun at retarget_max_phase must have 0.1 of the swing left before the
+  // horizontal move ends, or it would move the foot sideways in its last few ticks.
+  TrotConfig config;
+  config.swing.horizontal_end_phase = 0.75;
+  config.retarget_max_phase = 0.7;
+  try {
+    TrotController controller(robot(), config);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("TrotConfig.retarget_max_phase"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("got 0.7"), std::string::npos) << msg;
+  }
+  config.retarget_max_phase = 0.65;
+  EXPECT_NO_THROW(TrotController(robot(), config));
 }
 
 TEST(TrotControllerTest, TickAllocatesNothingThroughLiftOffsTouchdownsAndReplans) {

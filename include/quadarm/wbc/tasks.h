@@ -189,7 +189,7 @@ void updateJointLimitTask(const model::RobotModel& model, const model::VectorQ& 
 // and the CoM's ground projection inside the stance feet's support polygon shrunk by a margin.
 // Rows: height 2 (scale 1 m/s^2), tilt 4 (1 rad/s^2), CoM 4 (1 m/s^2), yaw band 2, tilt rates 4,
 // height rate 2, yaw rate 2, capture point 4 (1 m/s^2) (zero rows where a band is off). The CoM
-// rows need four stance feet and com_over_support; the capture point's rows hold on any stance.
+// rows need four stance feet and com_over_support; the capture point's rows need a stance foot.
 struct SafeSetParams {
   double height_min_m = 0.30;  // trunk origin above the mean stance-foot height
   double height_max_m = 0.47;
@@ -232,9 +232,9 @@ struct SafeSetParams {
   bool com_over_support = true;
   // The capture point xi = c + cd / omega (horizontal; omega = sqrt(g / h) of the LIP) within
   // capture_max_m of the stance feet's centroid along the axes of the heading capture_yaw_rad,
-  // reached within lookahead_s: xi + xid T <= xi_max, xid = cd + cdd / omega. A capture point
-  // further than the next step can move the ZMP is out of the next footholds' reach: the trot
-  // uses the MPC's step bound. 0: none.
+  // reached within lookahead_s: |u.(xi + xid T - centre)| <= xi_max, xid = cd + cdd / omega. A
+  // capture point further than the next step can move the ZMP is out of the next footholds' reach:
+  // the trot uses the MPC's step bound. 0: none.
   Eigen::Vector2d capture_max_m = Eigen::Vector2d::Zero();
   double capture_omega_1_s = 0.0;
   double capture_yaw_rad = 0.0;
@@ -243,7 +243,8 @@ void updateBaseSafeSetTask(const model::RobotDynamics& dyn, const model::VectorV
                            const Contacts& contacts, const SafeSetParams& params, qp::Task& task);
 // The room left inside that safe set along each of the base's six coordinates in v (linear
 // world m, angular base frame rad), toward the negative and the positive side; +infinity where the
-// set has no bound (x and y on fewer than four stance feet, yaw without a band), 0 where the base
+// set has no bound (x and y on fewer than four stance feet or without com_over_support, yaw
+// without a band; the capture point's rows are not counted), 0 where the base
 // is already at or past one. x and y are the CoM's distance to the support polygon less its margin,
 // along that axis (the CoM taken to move with the base); the tilts' room about the base's x and y
 // axes is the tightest of the two world tilt bands along the direction that rotation turns them

@@ -1,8 +1,8 @@
 #pragma once
 // The trotting stack (paper section 3.2, Table 2), on the whole-body core's levels:
-//   safe_set:        the trunk in a height band and within a tilt limit (on two feet the CoM
-//                    cannot stay over a support polygon; standing on four it must, as in
-//                    manipulation mode);
+//   safe_set:        the trunk in a height band and within a tilt limit, and the capture point
+//                    within the next step's reach (on two feet the CoM cannot stay over a
+//                    support polygon; standing still on four it must, as in manipulation mode);
 //   swing_feet_arm:  swing feet on their trajectories (22), and the arm's joints on their
 //                    reference by joint PD as accelerations: held at their angles, or the IK of
 //                    a world-fixed or heading-frame hand target (eq. 27, wbc/arm_target.h);
@@ -86,6 +86,11 @@ struct TrotConfig : CoreConfig {
   // with the trunk's sway, and does not drift away from the robot.
   double heading_frame_pull_1_s = 2.0;
   SafeSetParams safe_set{0.30, 0.47, 0.35, 0.05, 0.10};
+  // The capture point's rows in the safe set (SafeSetParams::capture_max_m: the MPC's step
+  // bound). On two feet a capture point past them cannot be brought back (the ZMP cannot pass
+  // it); their slack then asks for the strongest braking the feet allow. They are a last resort:
+  // in trot_soak and trot_push they never act.
+  bool capture_point_bound = true;
   // Blind terrain following (issue 11): a plane through the last footholds (plan/
   // terrain_estimate.h). The CoM's height reference is com height above it, measured along its
   // normal; the trunk's pitch and roll references, and the safe set's tilt band, follow its
@@ -153,7 +158,8 @@ struct TrotConfig : CoreConfig {
   // Push recovery: when the measured CoM velocity leaves the plan's by more than this (m/s),
   // the MPC replans at once from the measured state instead of waiting for the next touchdown,
   // and each swing foot early enough in its swing (phase below retarget_max_phase) is steered to
-  // its new foothold: a quintic correction from the current phase to touchdown, so the foot's
+  // its new foothold: a quintic correction from the current phase to the swing's horizontal end
+  // phase (below; retarget_max_phase must end 0.1 before it), so the foot's
   // reference stays continuous in position, velocity and acceleration. A push that lasts longer
   // than the detection (a 100 N push is seen after about 45 ms of its 100) leaves the plan again:
   // each further replan adds a correction on top (up to kMaxSwingCorrections per swing), from the
@@ -250,6 +256,9 @@ class TrotStack final : public TaskStack {
   // The trunk's orientation reference: the yaw reference, pitched and rolled with the ground.
   Eigen::Matrix3d terrainOrientation(double yaw_rad) const;
   SafeSetParams safe_set_;  // config_.safe_set with its tilt band centred on the ground's slope
+  // Standing, the CoM rows come on only once the CoM is over the feet (inside the margin): a
+  // trot that stops with its CoM still outside would otherwise be pulled in within 0.1 s.
+  bool com_rows_on_ = false;
   struct FootGround {
     Eigen::Vector3d foothold_m = Eigen::Vector3d::Zero();  // its last
     Eigen::Vector2d gradient = Eigen::Vector2d::Zero();    // (dz/dx, dz/dy) under it
