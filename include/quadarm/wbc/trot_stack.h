@@ -97,7 +97,15 @@ struct TrotConfig : CoreConfig {
   // slope; the swing feet land at its height under the foothold; the friction polygons take its
   // normal while it fits the footholds. The references follow a plane that moves toward each new
   // fit with this time constant (s), so that a touchdown does not step them.
-  plan::TerrainParams terrain;
+  // The plane is fitted through the last 4 touchdowns, each foot's latest foothold: through the
+  // last 8 (two of each), at the top of the ramp the front feet's footholds on the ramp kept the
+  // trunk pitched for the ramp while the front feet stood on the flat, and the front knees
+  // straightened to their stops.
+  plan::TerrainParams terrain = [] {
+    plan::TerrainParams p;
+    p.footholds = 4;
+    return p;
+  }();
   double terrain_filter_s = 0.3;
   // Each foot's own ground, for its friction normal and its landing height: the slope between its
   // last two footholds along its step (steps of at least foot_slope_min_step_m; slopes under
@@ -134,9 +142,15 @@ struct TrotConfig : CoreConfig {
   int late_touchdown_grace_ticks = 25;
   double late_touchdown_force_N = 8.0;
   double late_touchdown_asked_N = 30.0;
+  // While a foot searches, the schedule waits and the robot stands on three feet with its CoM
+  // running on: the search must be quick. At 0.4 m/s a foot aiming 9 cm above the slope20
+  // plateau (its own ground extrapolated the ramp across the edge) searched for 0.23 s, the CoM
+  // ran from 0.3 to 0.76 m/s and the trot fell; at 1.2 m/s it takes about 0.1 s. The depth: a step
+  // of 0.3 m over the edge of a 20 deg ramp lands 11 cm below the plateau's extrapolation (0.08
+  // m left the foot a stance foot in the air).
   double late_touchdown_acc_m_s2 = 20.0;
-  double late_touchdown_speed_m_s = 0.4;
-  double late_touchdown_depth_m = 0.08;
+  double late_touchdown_speed_m_s = 1.2;
+  double late_touchdown_depth_m = 0.12;
   // A base velocity command below these norms counts as zero (m/s, rad/s).
   double walk_threshold_m_s = 1e-3;
   double walk_threshold_rad_s = 1e-3;
