@@ -28,3 +28,9 @@ expect:
   joint_pos_over_limit_ticks: {max: 0}
   joint_speed_over_limit_ticks: {max: 0}
   self_collision_ticks: {max: 0}
+  # issue 9's must-show: the commanded velocities tracked, the stance feet at rest, chatter
+  # under 1 % of the 24500 ticks
+  vel_track_err_mean_m_s: {max: 0.05}
+  yaw_rate_track_err_mean_rad_s: {max: 0.05}
+  stance_slip_max_m: {max: 0.01}
+  torque_chatter_ticks: {max: 245}

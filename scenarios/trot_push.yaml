@@ -24,3 +24,7 @@ expect:
   joint_pos_over_limit_ticks: {max: 0}
   joint_speed_over_limit_ticks: {max: 0}
   self_collision_ticks: {max: 0}
+  # issue 9's must-show: the stance feet at rest through the recoveries, chatter under 1 % of
+  # the 6000 ticks
+  stance_slip_max_m: {max: 0.01}
+  torque_chatter_ticks: {max: 60}
