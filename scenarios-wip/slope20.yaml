@@ -2,10 +2,10 @@
 # down the far ramp and onto the flat beyond, at 0.3 m/s, while the hand draws circles of radius
 # 0.05 m in the heading frame's y-z plane, 10 s a turn (the twist held piecewise constant every
 # 0.25 s: a 40-gon), as in trot_ee_moving. The controller block is the flat scenarios' own
-# (the trot's friction coefficient 0.45, under the scene's 0.5). Today the trot does not fall but
-# stalls on the way up, 3.9 m along, with 14 cm of stance slip (docs/wbc.md, "Blind terrain"). It
-# is the issue's target, kept out of scenarios/ (which the demo and the suite run whole) until it
-# passes.
+# (the trot's friction coefficient 0.45, under the scene's 0.5). Today the trot crosses the course
+# (7.4 m) without a fall, but its stance feet slide up to 15 cm, against the 2 cm asked
+# (docs/wbc.md, "Blind terrain"). It is the issue's target, kept out of scenarios/ (which the demo
+# and the suite run whole) until it passes.
 format_version: 1
 name: slope20
 description: Blind trot up and down the 20 degree slope at friction 0.5, hand circling

@@ -41,11 +41,18 @@ struct TrotConfig : CoreConfig {
   // cone left room for the forward push of the steps' second halves (0.4 is 21.8 deg about a
   // normal 20 deg off the vertical), and the climb stopped at the ramp's foot.
   TrotConfig();
-  // Period 0.6 s; duty 0.6 so that the two pairs overlap by 30 ticks, longer than the 20-tick
-  // contact ramps (at duty 0.5 one pair would ramp down while the other is still in the air).
-  // 20 ticks: the force bound rises by 15 N a tick; with 10 ticks a landing foot's force, which
-  // follows its bound, stepped the leg's torques by up to 15 % of their limits each tick.
-  plan::GaitParams gait{0.6, 0.6, {0.0, 0.5, 0.5, 0.0}, 0.002, 20};
+  // Period 0.5 s: on a 20 deg ramp at mu 0.45 a stance foot behind the CoM can push forward at
+  // most 4.2 deg past the vertical (the cone's half-angle 24.2 deg less the ramp's 20), so the CoM
+  // may lead the ZMP by only h tan(4.2 deg) = 3.3 cm, and a foot ahead of it brake as little. At
+  // 0.3 m/s each 0.3 s step of a 0.6 s period carried the CoM 9 cm, from 4.5 cm behind the ZMP to
+  // 4.5 cm ahead: two of five slope20 variants stalled on the way up. With 0.25 s steps four of
+  // five cross the course. On flat ground it tracks better too (trot_flat's velocity error 0.022
+  // against 0.034 m/s at 0.6 s).
+  // Duty 0.6 so that the two pairs overlap by 25 ticks, longer than the 20-tick contact ramps
+  // (at duty 0.5 one pair would ramp down while the other is still in the air). 20 ticks: the
+  // force bound rises by 15 N a tick; with 10 ticks a landing foot's force, which follows its
+  // bound, stepped the leg's torques by up to 15 % of their limits each tick.
+  plan::GaitParams gait{0.5, 0.6, {0.0, 0.5, 0.5, 0.0}, 0.002, 20};
   // step_duration_s is set to half the gait period. Steps of up to 0.25 m along x and 0.2 across,
   // footholds within 0.2 m of the nominal: METHOD.md's 0.15 / 0.10 and 0.15 leave no margin at
   // 0.5 m/s forward (0.15 m a step), none to correct with at 0.3 m/s sideways (the lateral trot
