@@ -563,6 +563,9 @@ void TrotStack::writeTracking(control::TrackingDiagnostics& t) const {
   t.com_vel_m_s = com_vel_m_s_;
   t.yaw_ref_rad = yawOf(orientation_ref_.R);
   t.zmp_m = mpc_.zmp_m(0);
+  t.ground_height_m = groundAt(base_pos_m_.head<2>());
+  const Eigen::Vector2d heading(std::cos(yaw_ref_rad_), std::sin(yaw_ref_rad_));
+  t.ground_rise_rad = std::atan(ground_gradient_.dot(heading));
   // The base's reference: the measured position (trotting tracks the CoM, not the base's
   // position) and the reference orientation.
   t.base_ref_pos_m = base_pos_m_;

@@ -12,8 +12,9 @@ FIGURES = ("ee_position.png", "base_position.png", "tracking_errors.png", "conta
            "gait.png", "torques.png", "tick_times.png")
 # Figures drawn from columns every log has (base pose, joint q and q_ref, applied torques).
 ALWAYS = ("base_position.png", "tracking_errors.png", "torques.png")
-# Figures of a trotting controller's columns (CoM and its reference, the schedule, footholds).
-TROT = ("com.png", "footholds.png")
+# Figures of a trotting controller's columns (CoM and its reference, the schedule, footholds,
+# the estimated terrain).
+TROT = ("com.png", "footholds.png", "terrain.png")
 # The figure of a trot whose arm follows a world or heading target (the paper's Fig. 6).
 CHICKEN = ("chicken_head.png",)
 

@@ -83,8 +83,13 @@ struct TrackingDiagnostics {
   Eigen::Vector3d com_ref_vel_m_s = Eigen::Vector3d::Zero();
   Eigen::Vector3d com_pos_m = Eigen::Vector3d::Zero();  // measured (the controller's model)
   Eigen::Vector3d com_vel_m_s = Eigen::Vector3d::Zero();
-  double yaw_ref_rad = 0.0;                            // the base's reference yaw
-  Eigen::Vector2d zmp_m = Eigen::Vector2d::Zero();     // the current step's ZMP, world x, y
+  double yaw_ref_rad = 0.0;                         // the base's reference yaw
+  Eigen::Vector2d zmp_m = Eigen::Vector2d::Zero();  // the current step's ZMP, world x, y
+  // The ground the trunk's references follow (the blind trot's filtered terrain plane): its
+  // height under the base (world z, m) and its rise along the heading (rad, > 0 uphill ahead;
+  // the trunk's pitch reference is this, nose up).
+  double ground_height_m = 0.0;
+  double ground_rise_rad = 0.0;
   std::array<Eigen::Vector3d, kNumFeet> foothold_m{};  // a swing foot's target; else its position
   std::array<Eigen::Vector3d, kNumFeet> foot_ref_pos_m{};  // the swing reference (stance: position)
   // The schedule put this foot down at this tick (a scheduled touchdown), for timing metrics.
