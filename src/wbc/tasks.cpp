@@ -266,6 +266,7 @@ namespace {
 // that turn a world angular rate into the tilts' rates (see updateBaseSafeSetTask).
 struct TrunkMeasures {
   int stance = 0;
+  Eigen::Vector3d feet_centre_m = Eigen::Vector3d::Zero();  // the stance feet's mean (world)
   double height_m = 0.0;
   double theta[2] = {0.0, 0.0};
   Eigen::RowVector3d rate_row[2];
@@ -281,6 +282,7 @@ TrunkMeasures measureTrunk(const model::RobotDynamics& dyn, const Contacts& cont
     ++m.stance;
   }
   if (m.stance > 0) ground /= m.stance;
+  m.feet_centre_m = ground;
   m.height_m = params.height_axis.dot(dyn.base_pos_m - ground);
   const Eigen::Vector3d z_b = dyn.base_R.col(2);
   m.theta[0] = std::asin(std::clamp(-z_b.y(), -1.0, 1.0));
@@ -376,11 +378,7 @@ void updateBaseSafeSetTask(const model::RobotDynamics& dyn, const model::VectorV
   // xid = pd + pdd / omega, so +-u.pdd <= omega ((xi_max -+ u.(xi - centre)) / T -+ u.pd).
   const double omega = params.capture_omega_1_s;
   if (omega > 0.0 && stance > 0) {
-    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
-    for (int f = 0; f < kNumFeet; ++f) {
-      if (contacts.stance[f]) centre += dyn.foot_pos_m[f].head<2>() / stance;
-    }
-    const Eigen::Vector2d xi = p + pd / omega - centre;
+    const Eigen::Vector2d xi = p + pd / omega - trunk.feet_centre_m.head<2>();
     const double c = std::cos(params.capture_yaw_rad), s = std::sin(params.capture_yaw_rad);
     const Eigen::Vector2d axes[2] = {{c, s}, {-s, c}};
     for (int i = 0; i < 2; ++i) {

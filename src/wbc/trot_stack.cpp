@@ -212,7 +212,7 @@ PointReference TrotStack::swingReference(int foot) const {
     // delta * blend(u), u = (phase - phase0) / (end - phase0), with d phase / dt = 1 / T_swing:
     // done by the swing's horizontal end phase, so that the foot comes down the rest of its way
     // vertically.
-    const double span = std::max(config_.swing.horizontal_end_phase - c.phase0, 0.05);
+    const double span = config_.swing.horizontal_end_phase - c.phase0;  // >= 0.1 (constructor)
     const plan::Blend b = plan::quinticBlend((phase - c.phase0) / span);
     const double rate = 1.0 / (span * swing_[foot].duration_s());  // du/dt
     r.pos_m += c.delta_m * b.s;
@@ -460,12 +460,15 @@ void TrotStack::updateGround() {
   ground_gradient_ += alpha * (terrain_.gradient() - ground_gradient_);
 }
 
+double TrotStack::groundRise_rad(double yaw_rad) const {
+  return std::atan(ground_gradient_.dot(Eigen::Vector2d(std::cos(yaw_rad), std::sin(yaw_rad))));
+}
+
 Eigen::Matrix3d TrotStack::terrainOrientation(double yaw_rad) const {
   // The ground's slope along the heading (s_h) and across it (s_l): pitch nose-up by atan(s_h)
   // (a negative rotation about the trunk's y axis) and roll by atan(s_l) about its x axis.
-  const Eigen::Vector2d heading(std::cos(yaw_rad), std::sin(yaw_rad));
-  const Eigen::Vector2d left(-heading.y(), heading.x());
-  const double pitch = -std::atan(ground_gradient_.dot(heading));
+  const Eigen::Vector2d left(-std::sin(yaw_rad), std::cos(yaw_rad));
+  const double pitch = -groundRise_rad(yaw_rad);
   const double roll = std::atan(ground_gradient_.dot(left));
   return yawMatrix(yaw_rad) *
          Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()).toRotationMatrix() *
@@ -564,8 +567,7 @@ void TrotStack::writeTracking(control::TrackingDiagnostics& t) const {
   t.yaw_ref_rad = yawOf(orientation_ref_.R);
   t.zmp_m = mpc_.zmp_m(0);
   t.ground_height_m = groundAt(base_pos_m_.head<2>());
-  const Eigen::Vector2d heading(std::cos(yaw_ref_rad_), std::sin(yaw_ref_rad_));
-  t.ground_rise_rad = std::atan(ground_gradient_.dot(heading));
+  t.ground_rise_rad = groundRise_rad(yaw_ref_rad_);
   // The base's reference: the measured position (trotting tracks the CoM, not the base's
   // position) and the reference orientation.
   t.base_ref_pos_m = base_pos_m_;

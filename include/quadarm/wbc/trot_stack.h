@@ -274,6 +274,9 @@ class TrotStack final : public TaskStack {
   }
   Eigen::Vector3d groundNormal() const;
   void updateGround();
+  // The ground's rise along the heading yaw_rad (rad, > 0 uphill ahead): the trunk's nose-up
+  // pitch reference.
+  double groundRise_rad(double yaw_rad) const;
   // The trunk's orientation reference: the yaw reference, pitched and rolled with the ground.
   Eigen::Matrix3d terrainOrientation(double yaw_rad) const;
   SafeSetParams safe_set_;  // config_.safe_set with its tilt band centred on the ground's slope
