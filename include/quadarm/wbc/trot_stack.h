@@ -113,7 +113,12 @@ struct TrotConfig : CoreConfig {
     p.footholds = 4;
     return p;
   }();
-  double terrain_filter_s = 0.3;
+  // 0.02 s (10 ticks, half the contact ramp): at 0.3 s the references lagged 9 cm of travel at
+  // 0.3 m/s behind the plane, and at a ramp's top the CoM's height target still climbed the ramp
+  // while the feet stood on the flat (knees at their stops, hind feet sliding 12-15 cm). Over
+  // eight slope20 variants (0.25-0.4 m/s, two start times) 5 fell at 0.3 s, 2-4 at any constant
+  // from 0.002 to 0.05 s; on flat ground the plane does not move and nothing changes.
+  double terrain_filter_s = 0.02;
   // Each foot's own ground, for its friction normal and its landing height: the slope between its
   // last two footholds along its step (steps of at least foot_slope_min_step_m; slopes under
   // foot_slope_deadband count as level), the plane's slope across it. The plane alone is a blend
