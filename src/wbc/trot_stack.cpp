@@ -88,6 +88,9 @@ void TrotStack::reset(const model::RobotDynamics& dyn, const model::VectorQ& q) 
   for (int f = 0; f < kNumFeet; ++f) {
     foot_ground_[f] =
         FootGround{dyn.foot_pos_m[f], Eigen::Vector2d::Zero(), plan::FootFrictionCone{}};
+    history_[f].points.fill(dyn.foot_pos_m[f]);
+    history_[f].count = 1;
+    history_[f].next = 1;
   }
   ground_a_m_ = terrain_.heightAt(Eigen::Vector2d::Zero());
   ground_gradient_ = terrain_.gradient();
@@ -429,6 +432,36 @@ void TrotStack::updateComReference(const model::RobotDynamics& dyn) {
   com_ref_.acc_m_s2.z() = ground_gradient_.dot(com_ref_.acc_m_s2.head<2>());
 }
 
+Eigen::Vector2d TrotStack::stepGradient(const Eigen::Vector3d& step,
+                                        const Eigen::Vector2d& along) const {
+  const Eigen::Vector2d plane = terrain_.gradient();
+  Eigen::Vector2d gradient =
+      along * (step.z() / along.dot(step.head<2>())) + (plane - along * along.dot(plane));
+  if (gradient.norm() < config_.foot_slope_deadband) gradient.setZero();
+  return plan::clampedGradient(gradient, config_.terrain.slope_max_rad);
+}
+
+const Eigen::Vector3d* TrotStack::footholdAhead(int foot, const Eigen::Vector3d& p_m,
+                                                const Eigen::Vector2d& along) const {
+  const Eigen::Vector3d* best = nullptr;
+  double best_along_m = config_.foot_ahead_max_m;
+  for (int g = 0; g < kNumFeet; ++g) {
+    if (g == foot) continue;
+    const FootholdHistory& h = history_[g];
+    for (int i = 0; i < h.count; ++i) {
+      const Eigen::Vector2d d = (h.points[i] - p_m).head<2>();
+      const double ahead_m = d.dot(along);
+      const double across_m = std::abs(d.x() * along.y() - d.y() * along.x());
+      if (ahead_m >= config_.foot_slope_min_step_m && ahead_m <= best_along_m &&
+          across_m <= config_.foot_ahead_lateral_max_m) {
+        best = &h.points[i];
+        best_along_m = ahead_m;
+      }
+    }
+  }
+  return best;
+}
+
 void TrotStack::addFoothold(int foot, const Eigen::Vector3d& p_m) {
   terrain_.addFoothold(p_m);
   if (!p_m.allFinite()) return;
@@ -437,15 +470,24 @@ void TrotStack::addFoothold(int foot, const Eigen::Vector3d& p_m) {
   const double length = step.head<2>().norm();
   if (length >= config_.foot_slope_min_step_m) {
     const Eigen::Vector2d along = step.head<2>() / length;
-    const Eigen::Vector2d plane = terrain_.gradient();
-    Eigen::Vector2d gradient = along * (step.z() / length) + (plane - along * along.dot(plane));
-    if (gradient.norm() < config_.foot_slope_deadband) gradient.setZero();
-    gradient = plan::clampedGradient(gradient, config_.terrain.slope_max_rad);
-    fg.cone = plan::footFrictionCone(fg.gradient, gradient, config_.friction.mu,
-                                     config_.foot_narrow_max_rad);
-    fg.gradient = gradient;
+    const Eigen::Vector2d chord = stepGradient(step, along);
+    const Eigen::Vector3d* ahead = footholdAhead(foot, p_m, along);
+    if (ahead != nullptr) {
+      // The foot stands on its chord's ground or on the one ahead (where another foot stood).
+      const Eigen::Vector2d beyond = stepGradient(*ahead - p_m, along);
+      fg.cone = plan::commonFrictionCone(chord, beyond, config_.foot_narrow_max_rad);
+      fg.gradient = beyond;
+    } else {
+      fg.cone = plan::footFrictionCone(fg.gradient, chord, config_.friction.mu,
+                                       config_.foot_narrow_max_rad);
+      fg.gradient = chord;
+    }
   }
   fg.foothold_m = p_m;
+  FootholdHistory& h = history_[foot];
+  h.points[h.next] = p_m;
+  h.next = (h.next + 1) % kFootholdHistory;
+  h.count = std::min(h.count + 1, kFootholdHistory);
 }
 
 Eigen::Vector3d TrotStack::groundNormal() const {

@@ -3,7 +3,9 @@
 // about each of those grounds' normals.
 #include "quadarm/plan/foot_friction_cone.h"
 
+#include <array>
 #include <cmath>
+#include <utility>
 
 #include <gtest/gtest.h>
 #include <Eigen/Geometry>
@@ -73,6 +75,28 @@ TEST(FootFrictionConeTest, ItStillHoldsAVerticalLoadOnTheSecondStepUpARamp) {
   // Short of the clamp (a 12 deg ramp) the vertical is inside with the rest as margin.
   const FootFrictionCone gentle = footFrictionCone({0.1, 0.0}, {0.2, 0.0}, kMu, 0.2);
   EXPECT_LT(std::acos(gentle.normal.z()), std::atan(kMu) - gentle.narrow_rad - 0.05);
+}
+
+TEST(FootFrictionConeTest, TheCommonConeHoldsOnBothGroundsAndEveryOneBetween) {
+  // A hind foot just past a ramp's foot: its chord from the flat reads 6 deg, the ground ahead
+  // (where a front foot stood) 20; and one just past a ramp's top, seen from the ramp.
+  const std::array<std::pair<Eigen::Vector2d, Eigen::Vector2d>, 3> cases{
+      {{{0.1, 0.0}, {0.364, 0.0}}, {{0.3, 0.0}, {0.0, 0.0}}, {{0.0, 0.05}, {-0.2, 0.15}}}};
+  for (const auto& [a, b] : cases) {
+    const FootFrictionCone cone = commonFrictionCone(a, b, 1.0);
+    for (int i = 0; i <= 20; ++i) {
+      const Eigen::Vector2d ground = a + (b - a) * (i / 20.0);
+      EXPECT_LE(widestAngleFrom(cone, normalOfGradient(ground)), std::atan(kMu) + 1e-9)
+          << "ground gradient " << ground.transpose();
+    }
+    // And it is the widest such cone about the bisector: at the two ends it touches.
+    EXPECT_NEAR(widestAngleFrom(cone, normalOfGradient(a)), std::atan(kMu), 1e-3);
+  }
+  // One ground: the full cone about its normal.
+  const FootFrictionCone same = commonFrictionCone({0.2, 0.1}, {0.2, 0.1}, 0.2);
+  EXPECT_NEAR(same.narrow_rad, 0.0, 1e-7);
+  EXPECT_NEAR((same.normal - normalOfGradient({0.2, 0.1})).norm(), 0.0, 1e-12);
+  EXPECT_LE(commonFrictionCone({-0.4, 0.0}, {0.4, 0.0}, 0.2).narrow_rad, 0.2);
 }
 
 TEST(FootFrictionConeTest, ItsNarrowingIsBounded) {

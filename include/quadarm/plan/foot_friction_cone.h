@@ -22,4 +22,10 @@ struct FootFrictionCone {
 FootFrictionCone footFrictionCone(const Eigen::Vector2d& previous_gradient,
                                   const Eigen::Vector2d& chord, double mu, double narrow_max_rad);
 
+// The cone common to the grounds of gradients a and b and every one between (a foot between two
+// known grounds, on either): the cone about their normals' bisector narrowed by half their
+// spread, at most narrow_max_rad.
+FootFrictionCone commonFrictionCone(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                                    double narrow_max_rad);
+
 }  // namespace quadarm::plan

@@ -129,6 +129,15 @@ struct TrotConfig : CoreConfig {
   // narrowed at most foot_narrow_max_rad: a foot whose two footholds straddle the ramp's edge
   // reads 9 deg on 20. (The cone about the chord narrowed by the whole turn of its normal, before,
   // left no vertical load on the second step up the ramp, and the climb braked to a stop.)
+  // Where another foot has stood ahead of a landing foot, on its line (the front feet have been
+  // where the hind ones land, walking forward), the ground there is known: the foot's cone is
+  // the one common to its chord and the ground from it to that foothold (the nearest within
+  // foot_ahead_max_m along its step and foot_ahead_lateral_max_m across), and that ground gives
+  // its next landing height. From its own chord alone, a hind foot stepping from the flat onto
+  // a ramp just past its foot (the edge 80 % of the way along its step) read 6 deg for 20, and
+  // its cone let it push forward 10 deg past the vertical where the ramp allows 4: it slid 3.5 cm.
+  double foot_ahead_max_m = 0.35;
+  double foot_ahead_lateral_max_m = 0.06;
   double foot_slope_min_step_m = 0.05;
   double foot_slope_deadband = 0.03;
   double foot_narrow_max_rad = 0.2;
@@ -294,6 +303,20 @@ class TrotStack final : public TaskStack {
     plan::FootFrictionCone cone;                           // its friction cone
   };
   std::array<FootGround, control::kNumFeet> foot_ground_{};
+  // Each foot's last footholds (a ring), for the ground ahead of the others.
+  static constexpr int kFootholdHistory = 6;
+  struct FootholdHistory {
+    std::array<Eigen::Vector3d, kFootholdHistory> points{};
+    int count = 0;
+    int next = 0;
+  };
+  std::array<FootholdHistory, control::kNumFeet> history_{};
+  // The nearest foothold of another foot ahead of p along `along` (unit, horizontal) on its line
+  // (TrotConfig::foot_ahead_max_m), or nullptr.
+  const Eigen::Vector3d* footholdAhead(int foot, const Eigen::Vector3d& p_m,
+                                       const Eigen::Vector2d& along) const;
+  // The ground's gradient along `along` from a step of `step` (m), with the plane's across it.
+  Eigen::Vector2d stepGradient(const Eigen::Vector3d& step, const Eigen::Vector2d& along) const;
   // A touchdown of `foot` at p: the terrain plane's and the foot's own ground.
   void addFoothold(int foot, const Eigen::Vector3d& p_m);
   // What each foot really does, from the contact sensors, against the gait's schedule.
