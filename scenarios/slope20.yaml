@@ -1,11 +1,11 @@
-# Issue 11 (not passing yet): blind trot up the 20 degree ramp (friction 0.5), across the 1.5 m top,
-# down the far ramp and onto the flat beyond, at 0.3 m/s, while the hand draws circles of radius
-# 0.05 m in the heading frame's y-z plane, 10 s a turn (the twist held piecewise constant every
-# 0.25 s: a 40-gon), as in trot_ee_moving. The controller block is the flat scenarios' own
-# (the trot's friction coefficient 0.45, under the scene's 0.5). Today the trot crosses the course
-# (7.4 m) without a fall, but its stance feet slide up to 15 cm, against the 2 cm asked
-# (docs/wbc.md, "Blind terrain"). It is the issue's target, kept out of scenarios/ (which the demo
-# and the suite run whole) until it passes.
+# Issue 11: blind trot up the 20 degree ramp (friction 0.5), across the 1.5 m top, down the far
+# ramp and onto the flat beyond, at 0.3 m/s, while the hand draws circles of radius 0.05 m in the
+# heading frame's y-z plane, 10 s a turn (the twist held piecewise constant every 0.25 s: a
+# 40-gon), as in trot_ee_moving. The controller block is the flat scenarios' own (the trot's
+# friction coefficient 0.45, under the scene's 0.5). docs/wbc.md, "Blind terrain", has what it
+# takes and what still falls short (the way down at 0.35 m/s and faster; the hand's tracking on
+# the ramps). The chatter bound is a regression guard at about 1.5 times today's 227 ticks (1.7 %
+# of the run, above the 1 % the flat trot meets), not a claim of smooth torques.
 format_version: 1
 name: slope20
 description: Blind trot up and down the 20 degree slope at friction 0.5, hand circling
@@ -99,7 +99,9 @@ timeline:
 expect:
   fell: false
   progress_x_m: {min: 5.2}
+  climb_z_m: {min: 0.35}
   stance_slip_max_m: {max: 0.02}
+  torque_chatter_ticks: {max: 350}
   qp_fallback_ticks: {max: 0}
   friction_violation_ticks: {max: 0}
   torque_saturated_ticks: {max: 0}
