@@ -375,7 +375,7 @@ void TrotStack::applyTouchdownEvents(const model::RobotDynamics& dyn,
       td.late_ticks = 0;
       td.late_ramp_ticks = 1;
       touchdown_event_[f] = 3;
-      addFoothold(f, dyn.foot_pos_m[f]);
+      addFoothold(f, dyn.foot_pos_m[f], touching);
       replan(dyn);  // the step ended now, not at its scheduled time
     } else if (extending) {
       ++td.late_ticks;
@@ -434,9 +434,12 @@ void TrotStack::updateComReference(const model::RobotDynamics& dyn) {
 
 Eigen::Vector2d TrotStack::stepGradient(const Eigen::Vector3d& step,
                                         const Eigen::Vector2d& along) const {
+  // The plane's slope across the step; the rise along it is what is left of the height change
+  // once the part the step's sideways offset explains is taken off (none for a foot's own step).
   const Eigen::Vector2d plane = terrain_.gradient();
-  Eigen::Vector2d gradient =
-      along * (step.z() / along.dot(step.head<2>())) + (plane - along * along.dot(plane));
+  const Eigen::Vector2d across = plane - along * along.dot(plane);
+  const double rise_m = step.z() - across.dot(step.head<2>());
+  Eigen::Vector2d gradient = along * (rise_m / along.dot(step.head<2>())) + across;
   if (gradient.norm() < config_.foot_slope_deadband) gradient.setZero();
   return plan::clampedGradient(gradient, config_.terrain.slope_max_rad);
 }
@@ -452,7 +455,7 @@ const Eigen::Vector3d* TrotStack::footholdAhead(int foot, const Eigen::Vector3d&
       const Eigen::Vector2d d = (h.points[i] - p_m).head<2>();
       const double ahead_m = d.dot(along);
       const double across_m = std::abs(d.x() * along.y() - d.y() * along.x());
-      if (ahead_m >= config_.foot_slope_min_step_m && ahead_m <= best_along_m &&
+      if (ahead_m >= config_.foot_ahead_min_m && ahead_m <= best_along_m &&
           across_m <= config_.foot_ahead_lateral_max_m) {
         best = &h.points[i];
         best_along_m = ahead_m;
@@ -462,7 +465,7 @@ const Eigen::Vector3d* TrotStack::footholdAhead(int foot, const Eigen::Vector3d&
   return best;
 }
 
-void TrotStack::addFoothold(int foot, const Eigen::Vector3d& p_m) {
+void TrotStack::addFoothold(int foot, const Eigen::Vector3d& p_m, bool sensed) {
   terrain_.addFoothold(p_m);
   if (!p_m.allFinite()) return;
   FootGround& fg = foot_ground_[foot];
@@ -475,7 +478,12 @@ void TrotStack::addFoothold(int foot, const Eigen::Vector3d& p_m) {
     if (ahead != nullptr) {
       // The foot stands on its chord's ground or on the one ahead (where another foot stood).
       const Eigen::Vector2d beyond = stepGradient(*ahead - p_m, along);
-      fg.cone = plan::commonFrictionCone(chord, beyond, config_.foot_narrow_max_rad);
+      // As footFrictionCone: no ground steeper than atan(mu), whose cone still reaches the
+      // vertical, so the common cone holds a vertical load.
+      const double steepest = std::atan(config_.friction.mu);
+      fg.cone = plan::commonFrictionCone(plan::clampedGradient(chord, steepest),
+                                         plan::clampedGradient(beyond, steepest),
+                                         config_.foot_narrow_max_rad);
       fg.gradient = beyond;
     } else {
       fg.cone = plan::footFrictionCone(fg.gradient, chord, config_.friction.mu,
@@ -484,6 +492,7 @@ void TrotStack::addFoothold(int foot, const Eigen::Vector3d& p_m) {
     }
   }
   fg.foothold_m = p_m;
+  if (!sensed) return;
   FootholdHistory& h = history_[foot];
   h.points[h.next] = p_m;
   h.next = (h.next + 1) % kFootholdHistory;

@@ -96,7 +96,10 @@ TEST(FootFrictionConeTest, TheCommonConeHoldsOnBothGroundsAndEveryOneBetween) {
   const FootFrictionCone same = commonFrictionCone({0.2, 0.1}, {0.2, 0.1}, 0.2);
   EXPECT_NEAR(same.narrow_rad, 0.0, 1e-7);
   EXPECT_NEAR((same.normal - normalOfGradient({0.2, 0.1})).norm(), 0.0, 1e-12);
-  EXPECT_LE(commonFrictionCone({-0.4, 0.0}, {0.4, 0.0}, 0.2).narrow_rad, 0.2);
+  // Grounds 43.6 deg apart would take 21.8 deg of narrowing: the cap holds it at 0.2 rad.
+  const FootFrictionCone wide = commonFrictionCone({-0.4, 0.0}, {0.4, 0.0}, 0.2);
+  EXPECT_DOUBLE_EQ(wide.narrow_rad, 0.2);
+  EXPECT_NEAR((wide.normal - Eigen::Vector3d::UnitZ()).norm(), 0.0, 1e-12);
 }
 
 TEST(FootFrictionConeTest, ItsNarrowingIsBounded) {

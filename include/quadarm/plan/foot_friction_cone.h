@@ -24,7 +24,9 @@ FootFrictionCone footFrictionCone(const Eigen::Vector2d& previous_gradient,
 
 // The cone common to the grounds of gradients a and b and every one between (a foot between two
 // known grounds, on either): the cone about their normals' bisector narrowed by half their
-// spread, at most narrow_max_rad.
+// spread. The narrowing is capped at narrow_max_rad; past the cap (grounds more than twice the
+// cap apart) the cone no longer holds on both. Clamp a and b to atan(mu) first, as
+// footFrictionCone does, for a cone that still holds a vertical load.
 FootFrictionCone commonFrictionCone(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                                     double narrow_max_rad);
 

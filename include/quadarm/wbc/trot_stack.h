@@ -117,7 +117,8 @@ struct TrotConfig : CoreConfig {
   // 0.3 m/s behind the plane, and at a ramp's top the CoM's height target still climbed the ramp
   // while the feet stood on the flat (knees at their stops, hind feet sliding 12-15 cm). Over
   // eight slope20 variants (0.25-0.4 m/s, two start times) 5 fell at 0.3 s, 2-4 at any constant
-  // from 0.002 to 0.05 s; on flat ground the plane does not move and nothing changes.
+  // from 0.002 to 0.05 s. On flat ground the plane moves only with the footholds' height noise
+  // (millimetres), and the flat trots' figures stay within 1e-3 of theirs.
   double terrain_filter_s = 0.02;
   // Each foot's own ground, for its friction normal and its landing height: the slope between its
   // last two footholds along its step (steps of at least foot_slope_min_step_m; slopes under
@@ -131,11 +132,16 @@ struct TrotConfig : CoreConfig {
   // left no vertical load on the second step up the ramp, and the climb braked to a stop.)
   // Where another foot has stood ahead of a landing foot, on its line (the front feet have been
   // where the hind ones land, walking forward), the ground there is known: the foot's cone is
-  // the one common to its chord and the ground from it to that foothold (the nearest within
-  // foot_ahead_max_m along its step and foot_ahead_lateral_max_m across), and that ground gives
-  // its next landing height. From its own chord alone, a hind foot stepping from the flat onto
-  // a ramp just past its foot (the edge 80 % of the way along its step) read 6 deg for 20, and
-  // its cone let it push forward 10 deg past the vertical where the ramp allows 4: it slid 3.5 cm.
+  // the one common to its chord and the ground from it to that foothold (the nearest from
+  // foot_ahead_min_m to foot_ahead_max_m along its step and within foot_ahead_lateral_max_m
+  // across; the height it differs by across the line is taken off with the plane's side slope),
+  // and that ground gives its next landing height. From its own chord alone, a hind foot stepping
+  // from the flat onto a ramp just past its foot (the edge 80 % of the way along its step) read
+  // 6 deg for 20, and its cone let it push forward 10 deg past the vertical where the ramp allows
+  // 4: it slid 3.5 cm. 0.1 m at the least: over 5 cm, 1.5 mm of touchdown height error passed the
+  // deadband. Only footholds of sensed contacts count for the other feet: a search that gave up
+  // in the air is not ground.
+  double foot_ahead_min_m = 0.1;
   double foot_ahead_max_m = 0.35;
   double foot_ahead_lateral_max_m = 0.06;
   double foot_slope_min_step_m = 0.05;
@@ -299,7 +305,7 @@ class TrotStack final : public TaskStack {
   bool com_rows_on_ = false;
   struct FootGround {
     Eigen::Vector3d foothold_m = Eigen::Vector3d::Zero();  // its last
-    Eigen::Vector2d gradient = Eigen::Vector2d::Zero();    // (dz/dx, dz/dy) under it
+    Eigen::Vector2d gradient = Eigen::Vector2d::Zero();    // (dz/dx, dz/dy) from it on
     plan::FootFrictionCone cone;                           // its friction cone
   };
   std::array<FootGround, control::kNumFeet> foot_ground_{};
@@ -317,8 +323,9 @@ class TrotStack final : public TaskStack {
                                        const Eigen::Vector2d& along) const;
   // The ground's gradient along `along` from a step of `step` (m), with the plane's across it.
   Eigen::Vector2d stepGradient(const Eigen::Vector3d& step, const Eigen::Vector2d& along) const;
-  // A touchdown of `foot` at p: the terrain plane's and the foot's own ground.
-  void addFoothold(int foot, const Eigen::Vector3d& p_m);
+  // A touchdown of `foot` at p: the terrain plane's and the foot's own ground. sensed: its
+  // contact was felt (not a search that gave up); only those are ground for the other feet.
+  void addFoothold(int foot, const Eigen::Vector3d& p_m, bool sensed = true);
   // What each foot really does, from the contact sensors, against the gait's schedule.
   struct TouchdownState {
     int early_ticks = 0;        // > 0: landed this many ticks before its scheduled touchdown
