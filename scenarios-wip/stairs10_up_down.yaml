@@ -1,7 +1,8 @@
 # Issue 11 (not passing yet): blind trot up the four 10 cm steps (30 cm treads, friction 0.6) onto
 # the 0.5 m landing and down the four steps on its far side, at 0.2 m/s, the hand held in the
 # heading frame. The controller block is the flat scenarios' own. Kept out of scenarios/ (which
-# the demo and the suite run whole) until it passes; docs/wbc.md, "Blind terrain", has its state.
+# the demo and the suite run whole) until it passes; docs/wbc.md, "Blind terrain", "Stairs", has
+# its state (today: falls on the first steps, climb_z_m 0.14).
 format_version: 1
 name: stairs10_up_down
 description: Blind trot up four 10 cm steps, across the landing and down four, hand held

@@ -3,9 +3,10 @@
 # heading frame's y-z plane, 10 s a turn (the twist held piecewise constant every 0.25 s: a
 # 40-gon), as in trot_ee_moving. The controller block is the flat scenarios' own (the trot's
 # friction coefficient 0.45, under the scene's 0.5). docs/wbc.md, "Blind terrain", has what it
-# takes and what still falls short (the way down at 0.35 m/s and faster; the hand's tracking on
-# the ramps). The chatter bound is a regression guard at about 1.5 times today's 227 ticks (1.7 %
-# of the run, above the 1 % the flat trot meets), not a claim of smooth torques.
+# takes and what still falls short (the way down at 0.4 m/s; torque flips at the top edges; the
+# hand's tracking on the ramps). The chatter bound is a regression guard at about 1.5 times
+# today's 235 ticks (1.8 % of the run, above the 1 % the flat trot meets), not a claim of smooth
+# torques.
 format_version: 1
 name: slope20
 description: Blind trot up and down the 20 degree slope at friction 0.5, hand circling
