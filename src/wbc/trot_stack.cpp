@@ -88,10 +88,8 @@ void TrotStack::reset(const model::RobotDynamics& dyn, const model::VectorQ& q) 
   for (int f = 0; f < kNumFeet; ++f) {
     foot_ground_[f] =
         FootGround{dyn.foot_pos_m[f], Eigen::Vector2d::Zero(), plan::FootFrictionCone{}};
-    history_[f].points.fill(dyn.foot_pos_m[f]);
-    history_[f].count = 1;
-    history_[f].next = 1;
   }
+  history_.reset(dyn.foot_pos_m);
   ground_a_m_ = terrain_.heightAt(Eigen::Vector2d::Zero());
   ground_gradient_ = terrain_.gradient();
   // The height is the MPC's, set at construction: a reset is also a mode switch, in a tick,
@@ -444,27 +442,6 @@ Eigen::Vector2d TrotStack::stepGradient(const Eigen::Vector3d& step,
   return plan::clampedGradient(gradient, config_.terrain.slope_max_rad);
 }
 
-const Eigen::Vector3d* TrotStack::footholdAhead(int foot, const Eigen::Vector3d& p_m,
-                                                const Eigen::Vector2d& along) const {
-  const Eigen::Vector3d* best = nullptr;
-  double best_along_m = config_.foot_ahead_max_m;
-  for (int g = 0; g < kNumFeet; ++g) {
-    if (g == foot) continue;
-    const FootholdHistory& h = history_[g];
-    for (int i = 0; i < h.count; ++i) {
-      const Eigen::Vector2d d = (h.points[i] - p_m).head<2>();
-      const double ahead_m = d.dot(along);
-      const double across_m = std::abs(d.x() * along.y() - d.y() * along.x());
-      if (ahead_m >= config_.foot_ahead_min_m && ahead_m <= best_along_m &&
-          across_m <= config_.foot_ahead_lateral_max_m) {
-        best = &h.points[i];
-        best_along_m = ahead_m;
-      }
-    }
-  }
-  return best;
-}
-
 void TrotStack::addFoothold(int foot, const Eigen::Vector3d& p_m, bool sensed) {
   terrain_.addFoothold(p_m);
   if (!p_m.allFinite()) return;
@@ -474,7 +451,10 @@ void TrotStack::addFoothold(int foot, const Eigen::Vector3d& p_m, bool sensed) {
   if (length >= config_.foot_slope_min_step_m) {
     const Eigen::Vector2d along = step.head<2>() / length;
     const Eigen::Vector2d chord = stepGradient(step, along);
-    const Eigen::Vector3d* ahead = footholdAhead(foot, p_m, along);
+    const Eigen::Vector3d* ahead =
+        history_.nearestAhead(foot, p_m, along,
+                              plan::AheadWindow{config_.foot_ahead_min_m, config_.foot_ahead_max_m,
+                                                config_.foot_ahead_lateral_max_m});
     if (ahead != nullptr) {
       // The foot stands on its chord's ground or on the one ahead (where another foot stood).
       const Eigen::Vector2d beyond = stepGradient(*ahead - p_m, along);
@@ -492,11 +472,7 @@ void TrotStack::addFoothold(int foot, const Eigen::Vector3d& p_m, bool sensed) {
     }
   }
   fg.foothold_m = p_m;
-  if (!sensed) return;
-  FootholdHistory& h = history_[foot];
-  h.points[h.next] = p_m;
-  h.next = (h.next + 1) % kFootholdHistory;
-  h.count = std::min(h.count + 1, kFootholdHistory);
+  if (sensed) history_.add(foot, p_m);
 }
 
 Eigen::Vector3d TrotStack::groundNormal() const {

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "quadarm/plan/foot_friction_cone.h"
+#include "quadarm/plan/foothold_history.h"
 #include "quadarm/plan/gait.h"
 #include "quadarm/plan/lip_mpc.h"
 #include "quadarm/plan/swing_trajectory.h"
@@ -309,18 +310,8 @@ class TrotStack final : public TaskStack {
     plan::FootFrictionCone cone;                           // its friction cone
   };
   std::array<FootGround, control::kNumFeet> foot_ground_{};
-  // Each foot's last footholds (a ring), for the ground ahead of the others.
-  static constexpr int kFootholdHistory = 6;
-  struct FootholdHistory {
-    std::array<Eigen::Vector3d, kFootholdHistory> points{};
-    int count = 0;
-    int next = 0;
-  };
-  std::array<FootholdHistory, control::kNumFeet> history_{};
-  // The nearest foothold of another foot ahead of p along `along` (unit, horizontal) on its line
-  // (TrotConfig::foot_ahead_max_m), or nullptr.
-  const Eigen::Vector3d* footholdAhead(int foot, const Eigen::Vector3d& p_m,
-                                       const Eigen::Vector2d& along) const;
+  // The feet's recent sensed footholds, for the ground ahead of a landing foot.
+  plan::FootholdHistory history_;
   // The ground's gradient along `along` from a step of `step` (m), with the plane's across it.
   Eigen::Vector2d stepGradient(const Eigen::Vector3d& step, const Eigen::Vector2d& along) const;
   // A touchdown of `foot` at p: the terrain plane's and the foot's own ground. sensed: its
