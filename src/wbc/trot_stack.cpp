@@ -86,8 +86,8 @@ void TrotStack::reset(const model::RobotDynamics& dyn, const model::VectorQ& q) 
   gait_.reset();
   terrain_.reset(dyn.foot_pos_m);
   for (int f = 0; f < kNumFeet; ++f) {
-    foot_ground_[f] =
-        FootGround{dyn.foot_pos_m[f], Eigen::Vector2d::Zero(), plan::FootFrictionCone{}};
+    foot_ground_[f] = FootGround{dyn.foot_pos_m[f], dyn.foot_pos_m[f], Eigen::Vector2d::Zero(),
+                                 plan::FootFrictionCone{}};
   }
   history_.reset(dyn.foot_pos_m);
   ground_a_m_ = terrain_.heightAt(Eigen::Vector2d::Zero());
@@ -446,31 +446,36 @@ void TrotStack::addFoothold(int foot, const Eigen::Vector3d& p_m, bool sensed) {
   terrain_.addFoothold(p_m);
   if (!p_m.allFinite()) return;
   FootGround& fg = foot_ground_[foot];
-  const Eigen::Vector3d step = p_m - fg.foothold_m;
+  // The chord runs from where the last one ended: short steps (a slow walk) add up to one.
+  const Eigen::Vector3d step = p_m - fg.chord_base_m;
   const double length = step.head<2>().norm();
-  if (length >= config_.foot_slope_min_step_m) {
-    const Eigen::Vector2d along = step.head<2>() / length;
-    const Eigen::Vector2d chord = stepGradient(step, along);
-    const Eigen::Vector3d* ahead =
-        history_.nearestAhead(foot, p_m, along,
-                              plan::AheadWindow{config_.foot_ahead_min_m, config_.foot_ahead_max_m,
-                                                config_.foot_ahead_lateral_max_m});
-    if (ahead != nullptr) {
-      // The foot stands on its chord's ground or on the one ahead (where another foot stood).
-      const Eigen::Vector2d beyond = stepGradient(*ahead - p_m, along);
-      // As footFrictionCone: no ground steeper than atan(mu), whose cone still reaches the
-      // vertical, so the common cone holds a vertical load.
-      const double steepest = std::atan(config_.friction.mu);
-      fg.cone = plan::commonFrictionCone(plan::clampedGradient(chord, steepest),
-                                         plan::clampedGradient(beyond, steepest),
-                                         config_.foot_narrow_max_rad);
-      fg.gradient = beyond;
-    } else {
-      fg.cone = plan::footFrictionCone(fg.gradient, chord, config_.friction.mu,
+  const bool chord_valid = length >= config_.foot_slope_min_step_m;
+  // The line the foot looks ahead along: its step's, or the heading's for a step in place.
+  const Eigen::Vector2d along =
+      length >= 0.01 ? Eigen::Vector2d(step.head<2>() / length)
+                     : Eigen::Vector2d(std::cos(yaw_ref_rad_), std::sin(yaw_ref_rad_));
+  const Eigen::Vector2d chord = chord_valid ? stepGradient(step, along) : fg.gradient;
+  const Eigen::Vector3d* ahead =
+      history_.nearestAhead(foot, p_m, along,
+                            plan::AheadWindow{config_.foot_ahead_min_m, config_.foot_ahead_max_m,
+                                              config_.foot_ahead_lateral_max_m});
+  if (ahead != nullptr) {
+    // The foot stands on its chord's ground (or, after a short step, the ground it had) or on
+    // the one ahead (where another foot stood).
+    const Eigen::Vector2d beyond = stepGradient(*ahead - p_m, along);
+    // As footFrictionCone: no ground steeper than atan(mu), whose cone still reaches the
+    // vertical, so the common cone holds a vertical load.
+    const double steepest = std::atan(config_.friction.mu);
+    fg.cone = plan::commonFrictionCone(plan::clampedGradient(chord, steepest),
+                                       plan::clampedGradient(beyond, steepest),
                                        config_.foot_narrow_max_rad);
-      fg.gradient = chord;
-    }
+    fg.gradient = beyond;
+  } else if (chord_valid) {
+    fg.cone = plan::footFrictionCone(fg.gradient, chord, config_.friction.mu,
+                                     config_.foot_narrow_max_rad);
+    fg.gradient = chord;
   }
+  if (chord_valid) fg.chord_base_m = p_m;
   fg.foothold_m = p_m;
   if (sensed) history_.add(foot, p_m);
 }

@@ -305,9 +305,10 @@ class TrotStack final : public TaskStack {
   // trot that stops with its CoM still outside would otherwise be pulled in within 0.1 s.
   bool com_rows_on_ = false;
   struct FootGround {
-    Eigen::Vector3d foothold_m = Eigen::Vector3d::Zero();  // its last
-    Eigen::Vector2d gradient = Eigen::Vector2d::Zero();    // (dz/dx, dz/dy) from it on
-    plan::FootFrictionCone cone;                           // its friction cone
+    Eigen::Vector3d foothold_m = Eigen::Vector3d::Zero();    // its last
+    Eigen::Vector3d chord_base_m = Eigen::Vector3d::Zero();  // where its last chord ended
+    Eigen::Vector2d gradient = Eigen::Vector2d::Zero();      // (dz/dx, dz/dy) from it on
+    plan::FootFrictionCone cone;                             // its friction cone
   };
   std::array<FootGround, control::kNumFeet> foot_ground_{};
   // The feet's recent sensed footholds, for the ground ahead of a landing foot.
