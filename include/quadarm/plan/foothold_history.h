@@ -8,6 +8,8 @@
 
 #include <Eigen/Core>
 
+#include "quadarm/control/robot_state.h"
+
 namespace quadarm::plan {
 
 struct AheadWindow {
@@ -18,7 +20,7 @@ struct AheadWindow {
 
 class FootholdHistory {
  public:
-  static constexpr int kNumFeet = 4;
+  static constexpr int kNumFeet = control::kNumFeet;
   static constexpr int kPerFoot = 6;
 
   FootholdHistory();

@@ -121,8 +121,9 @@ struct TrotConfig : CoreConfig {
   // from 0.002 to 0.05 s. On flat ground the plane moves only with the footholds' height noise
   // (millimetres), and the flat trots' figures stay within 1e-3 of theirs.
   double terrain_filter_s = 0.02;
-  // Each foot's own ground, for its friction normal and its landing height: the slope between its
-  // last two footholds along its step (steps of at least foot_slope_min_step_m; slopes under
+  // Each foot's own ground, for its friction normal and its landing height: the slope of its
+  // chord, from the foothold where its last chord ended to its new one, along its step (chords of
+  // at least foot_slope_min_step_m, so short steps add up to one; slopes under
   // foot_slope_deadband count as level), the plane's slope across it. The plane alone is a blend
   // at a ramp's foot or top (the hind feet on the flat, the front ones on the ramp): it tilted
   // 4-9 deg while the front feet stood on 20 deg and pushed outside their true cones (slid
