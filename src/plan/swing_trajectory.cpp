@@ -26,14 +26,28 @@ SwingTrajectory::SwingTrajectory(const SwingParams& params) : params_(params) {
 
 bool SwingTrajectory::start(const Eigen::Vector3d& liftoff_m, const Eigen::Vector3d& foothold_m,
                             double duration_s) {
+  SwingShape shape;
+  shape.swing_height_m = params_.swing_height_m;
+  return start(liftoff_m, foothold_m, duration_s, shape);
+}
+
+bool SwingTrajectory::start(const Eigen::Vector3d& liftoff_m, const Eigen::Vector3d& foothold_m,
+                            double duration_s, const SwingShape& shape) {
+  const bool retreat = shape.retreat_m.squaredNorm() > 0.0;
+  const bool phase_ok =
+      retreat ? shape.retreat_phase > 0.0 && shape.retreat_phase < params_.horizontal_end_phase
+              : shape.retreat_phase == 0.0;
   if (!liftoff_m.allFinite() || !foothold_m.allFinite() || !std::isfinite(duration_s) ||
-      duration_s <= 0.0) {
+      duration_s <= 0.0 || !std::isfinite(shape.swing_height_m) || shape.swing_height_m < 0.0 ||
+      !shape.retreat_m.allFinite() || !phase_ok) {
     return false;
   }
   liftoff_ = liftoff_m;
   foothold_ = foothold_m;
+  via_ = liftoff_m.head<2>() + shape.retreat_m;
+  retreat_phase_ = retreat ? shape.retreat_phase : 0.0;
   duration_s_ = duration_s;
-  apex_z_ = std::max(liftoff_m.z(), foothold_m.z()) + params_.swing_height_m;
+  apex_z_ = std::max(liftoff_m.z(), foothold_m.z()) + shape.swing_height_m;
   end_z_ = foothold_m.z() - params_.touchdown_depth_m;
   return true;
 }
@@ -41,11 +55,17 @@ bool SwingTrajectory::start(const Eigen::Vector3d& liftoff_m, const Eigen::Vecto
 SwingSample SwingTrajectory::sample(double phi) const {
   const double T = duration_s_;
   SwingSample out;
-  // Horizontally over u = phi / e: du/dt = 1 / (e T).
-  const double Th = params_.horizontal_end_phase * T;
-  const Blend h = quinticBlend(phi / params_.horizontal_end_phase);
-  const Eigen::Vector2d delta = foothold_.head<2>() - liftoff_.head<2>();
-  out.pos_m.head<2>() = liftoff_.head<2>() + delta * h.s;
+  // Horizontally: back over [0, r] (r the retreat phase, 0 without), then on over [r, e], each
+  // over u = (phi - phi0) / span: du/dt = 1 / (span T).
+  const bool backing = retreat_phase_ > 0.0 && phi < retreat_phase_;
+  const double phi0 = backing ? 0.0 : retreat_phase_;
+  const double span = backing ? retreat_phase_ : params_.horizontal_end_phase - retreat_phase_;
+  const Eigen::Vector2d from = backing ? Eigen::Vector2d(liftoff_.head<2>()) : via_;
+  const Eigen::Vector2d to = backing ? via_ : Eigen::Vector2d(foothold_.head<2>());
+  const double Th = span * T;
+  const Blend h = quinticBlend((phi - phi0) / span);
+  const Eigen::Vector2d delta = to - from;
+  out.pos_m.head<2>() = from + delta * h.s;
   out.vel_m_s.head<2>() = delta * (h.ds / Th);
   out.acc_m_s2.head<2>() = delta * (h.dds / (Th * Th));
 

@@ -1,5 +1,6 @@
 // SwingTrajectory against central finite differences of its own position (velocity) and velocity
-// (acceleration) in time, its endpoint conditions, the apex, and input checks.
+// (acceleration) in time, its endpoint conditions, the apex, a riser hit's restart (the retreat),
+// and input checks.
 #include "quadarm/plan/swing_trajectory.h"
 
 #include <cmath>
@@ -30,6 +31,20 @@ SwingTrajectory makeSwing(double depth_m = 0.0, double horizontal_end_phase = 1.
   p.horizontal_end_phase = horizontal_end_phase;
   SwingTrajectory swing(p);
   EXPECT_TRUE(swing.start(kLiftoff_m, kFoothold_m, kSwingDuration_s));
+  return swing;
+}
+
+// A riser hit's restart: back 3 cm by phase 0.25, then on to the foothold, 12 cm above the higher
+// end, with the horizontal move ending at 0.85.
+SwingTrajectory makeRetry() {
+  SwingParams p;
+  p.horizontal_end_phase = 0.85;
+  SwingTrajectory swing(p);
+  SwingShape shape;
+  shape.swing_height_m = 0.12;
+  shape.retreat_m = Eigen::Vector2d(-0.03, 0.01);
+  shape.retreat_phase = 0.25;
+  EXPECT_TRUE(swing.start(kLiftoff_m, kFoothold_m, kSwingDuration_s, shape));
   return swing;
 }
 
@@ -96,6 +111,11 @@ TEST(SwingTrajectory, StartsAtLiftoffAndEndsAtTheFootholdAtRest) {
   EXPECT_LT(end.acc_m_s2.norm(), 1e-12);
   // Outside [0, 1] it holds the ends at rest.
   EXPECT_LT((swing.sample(-0.5).pos_m - kLiftoff_m).norm(), 1e-15);
+  EXPECT_LT(swing.sample(-0.5).vel_m_s.norm(), 1e-15);
+  EXPECT_LT(swing.sample(-0.5).acc_m_s2.norm(), 1e-15);
+  const SwingTrajectory retry = makeRetry();
+  EXPECT_LT((retry.sample(-0.5).pos_m - kLiftoff_m).norm(), 1e-15);
+  EXPECT_LT(retry.sample(-0.5).vel_m_s.norm(), 1e-15);
   EXPECT_LT((swing.sample(1.5).pos_m - end.pos_m).norm(), 1e-15);
   EXPECT_LT(swing.sample(1.5).vel_m_s.norm(), 1e-15);
 }
@@ -186,6 +206,82 @@ TEST(SwingTrajectory, RefusesABadStartAndKeepsTheLastSwing) {
   EXPECT_FALSE(swing.start(Eigen::Vector3d::Constant(std::nan("")), kFoothold_m, 0.3));
   EXPECT_EQ(swing.duration_s(), kSwingDuration_s);
   EXPECT_LT((swing.foothold_m() - kFoothold_m).norm(), 1e-15);
+}
+
+TEST(SwingTrajectory, ARetreatingSwingIsC2AgainstFiniteDifferences) {
+  const SwingTrajectory swing = makeRetry();
+  for (int i = 1; i < 300; ++i) {
+    const double t = kSwingDuration_s * i / 300.0;
+    const Eigen::Vector3d fd_vel =
+        (swing.sampleAt(t + kFdStep_s).pos_m - swing.sampleAt(t - kFdStep_s).pos_m) /
+        (2.0 * kFdStep_s);
+    EXPECT_LT((fd_vel - swing.sampleAt(t).vel_m_s).norm(), 1e-6) << "t = " << t;
+    const Eigen::Vector3d fd_acc =
+        (swing.sampleAt(t + kAccFdStep_s).vel_m_s - swing.sampleAt(t - kAccFdStep_s).vel_m_s) /
+        (2.0 * kAccFdStep_s);
+    EXPECT_LT((fd_acc - swing.sampleAt(t).acc_m_s2).norm(), 1e-4) << "t = " << t;
+  }
+  // Across the end of the retreat: position, velocity and acceleration continuous.
+  const double eps = 1e-9;
+  const SwingSample before = swing.sample(0.25 - eps), after = swing.sample(0.25 + eps);
+  EXPECT_LT((before.pos_m - after.pos_m).norm(), 1e-8);
+  EXPECT_LT((before.vel_m_s - after.vel_m_s).norm(), 1e-6);
+  EXPECT_LT((before.acc_m_s2 - after.acc_m_s2).norm(), 1e-4);
+}
+
+TEST(SwingTrajectory, ARetreatingSwingBacksOffThenRisesToItsOwnApexAndLands) {
+  const SwingTrajectory swing = makeRetry();
+  // At rest, back by the retreat, at its phase; it never goes further back than that.
+  const SwingSample back = swing.sample(0.25);
+  const Eigen::Vector2d via = kLiftoff_m.head<2>() + Eigen::Vector2d(-0.03, 0.01);
+  EXPECT_LT((back.pos_m.head<2>() - via).norm(), 1e-15);
+  EXPECT_LT(back.vel_m_s.head<2>().norm(), 1e-15);
+  const Eigen::Vector2d dir = (kFoothold_m - kLiftoff_m).head<2>().normalized();
+  for (int i = 0; i <= 100; ++i) {
+    const double along = dir.dot(swing.sample(i / 100.0).pos_m.head<2>() - kLiftoff_m.head<2>());
+    EXPECT_GE(along, dir.dot(via - kLiftoff_m.head<2>()) - 1e-15) << "phi = " << i / 100.0;
+  }
+  // Its own apex height, at mid-swing, and the foothold from the horizontal end phase on.
+  EXPECT_NEAR(swing.apexHeight_m(), kFoothold_m.z() + 0.12, 1e-15);
+  EXPECT_NEAR(swing.sample(0.5).pos_m.z(), kFoothold_m.z() + 0.12, 1e-15);
+  EXPECT_LT((swing.sample(0.85).pos_m.head<2>() - kFoothold_m.head<2>()).norm(), 1e-15);
+  EXPECT_LT((swing.sample(1.0).pos_m - kFoothold_m).norm(), 1e-15);
+  EXPECT_LT(swing.sample(1.0).vel_m_s.norm(), 1e-15);
+}
+
+TEST(SwingTrajectory, AShapeWithoutARetreatIsTheParametersSwingAtItsHeight) {
+  SwingTrajectory plain = makeSwing(0.0, 0.85);
+  SwingTrajectory shaped = makeSwing(0.0, 0.85);
+  SwingShape shape;
+  shape.swing_height_m = 0.09;  // makeSwing's
+  ASSERT_TRUE(shaped.start(kLiftoff_m, kFoothold_m, kSwingDuration_s, shape));
+  for (int i = 0; i <= 50; ++i) {
+    const double phi = i / 50.0;
+    EXPECT_LT((plain.sample(phi).pos_m - shaped.sample(phi).pos_m).norm(), 1e-15);
+    EXPECT_LT((plain.sample(phi).vel_m_s - shaped.sample(phi).vel_m_s).norm(), 1e-13);
+  }
+}
+
+TEST(SwingTrajectory, RefusesABadShapeAndKeepsTheLastSwing) {
+  SwingTrajectory swing = makeRetry();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const auto shape = [](double height, Eigen::Vector2d retreat, double phase) {
+    SwingShape s;
+    s.swing_height_m = height;
+    s.retreat_m = retreat;
+    s.retreat_phase = phase;
+    return s;
+  };
+  const Eigen::Vector2d back(-0.03, 0.0);
+  const Eigen::Vector3d other = kFoothold_m + Eigen::Vector3d(0.1, 0.0, 0.0);
+  EXPECT_FALSE(swing.start(kLiftoff_m, other, 0.3, shape(-0.01, back, 0.25)));
+  EXPECT_FALSE(swing.start(kLiftoff_m, other, 0.3, shape(nan, back, 0.25)));
+  EXPECT_FALSE(swing.start(kLiftoff_m, other, 0.3, shape(0.1, Eigen::Vector2d(nan, 0.0), 0.25)));
+  EXPECT_FALSE(swing.start(kLiftoff_m, other, 0.3, shape(0.1, back, 0.0)));   // no time to back
+  EXPECT_FALSE(swing.start(kLiftoff_m, other, 0.3, shape(0.1, back, 0.85)));  // none to go on
+  EXPECT_FALSE(swing.start(kLiftoff_m, other, 0.3, shape(0.1, Eigen::Vector2d::Zero(), 0.25)));
+  EXPECT_LT((swing.foothold_m() - kFoothold_m).norm(), 1e-15);
+  EXPECT_NEAR(swing.apexHeight_m(), kFoothold_m.z() + 0.12, 1e-15);
 }
 
 TEST(SwingTrajectory, StartAndSampleAllocateNothing) {

@@ -9,6 +9,12 @@
 // touchdown_depth over the second, so the vertical velocity and acceleration are zero at lift-off,
 // at the apex (mid-swing) and at touchdown (C2). Velocity and acceleration carry the chain-rule
 // factors 1/T and 1/T^2 (2/T and 4/T^2 on a half).
+//
+// A swing may also be given its own shape (SwingShape): its apex height, and a retreat: over
+// phases [0, retreat_phase] the foot first moves horizontally back to liftoff + retreat, then from
+// there to the foothold over [retreat_phase, e], each leg the same quintic blend, so that the path
+// stays C2. A riser hit (wbc/trot_stack.h) restarts the swing this way from where the foot hit:
+// back off the riser's face, up over its edge, and on.
 #include <Eigen/Core>
 
 namespace quadarm::plan {
@@ -23,6 +29,13 @@ struct SwingParams {
   // contact sensed late in its swing ends it) lands at rest horizontally: ending at touchdown, a
   // 0.58 m recovery step landed at phase 0.87 still moving at 0.9 m/s and slid 1.4 cm.
   double horizontal_end_phase = 1.0;
+};
+
+// The shape of one swing, overriding the parameters' apex height (see the header comment).
+struct SwingShape {
+  double swing_height_m = 0.08;  // apex above the higher of lift-off and foothold (m)
+  Eigen::Vector2d retreat_m = Eigen::Vector2d::Zero();  // the horizontal back-off (world, m)
+  double retreat_phase = 0.0;  // the phase by which it is done: 0 (none) or in (0, e)
 };
 
 // Position (m), velocity (m/s), acceleration (m/s^2) of the foot, world frame.
@@ -49,6 +62,10 @@ class SwingTrajectory {
   // trajectory keeps its previous swing). Allocates nothing.
   bool start(const Eigen::Vector3d& liftoff_m, const Eigen::Vector3d& foothold_m,
              double duration_s);
+  // The same with its own shape. Also refused: a non-finite or negative height, a non-finite
+  // retreat, or a retreat phase outside [0, horizontal_end_phase) (0 only without a retreat).
+  bool start(const Eigen::Vector3d& liftoff_m, const Eigen::Vector3d& foothold_m, double duration_s,
+             const SwingShape& shape);
 
   // The reference at swing phase phi (0 lift-off, 1 touchdown), clamped to [0, 1]: before the
   // start it holds the lift-off point, after the end the touchdown target, both at rest.
@@ -67,6 +84,8 @@ class SwingTrajectory {
   SwingParams params_;
   Eigen::Vector3d liftoff_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d foothold_ = Eigen::Vector3d::Zero();
+  Eigen::Vector2d via_ = Eigen::Vector2d::Zero();  // where the retreat ends (lift-off without)
+  double retreat_phase_ = 0.0;
   double duration_s_ = 1.0;
   double apex_z_ = 0.0;
   double end_z_ = 0.0;
