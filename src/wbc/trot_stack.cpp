@@ -118,6 +118,9 @@ void TrotStack::reset(const model::RobotDynamics& dyn, const model::VectorQ& q) 
   correction_.fill(SwingCorrections{});
   touchdown_.fill(TouchdownState{});
   touchdown_event_.fill(0);
+  retry_.fill(RiserRetry{});
+  stepped_s_ = 0.0;
+  stepped_down_ = false;
   ticks_since_plan_ = 0;
   mid_step_replans_ = 0;
   arm_.reset(dyn, q);
@@ -193,8 +196,8 @@ void TrotStack::replanAfterDisturbance(const model::RobotDynamics& dyn) {
   for (int f = 0; f < kNumFeet; ++f) {
     const plan::FootGait& g = gait_.foot(f);
     SwingCorrections& c = correction_[f];
-    if (g.stance || touchdown_[f].early_ticks > 0 || c.count == kMaxSwingCorrections ||
-        g.swing_phase > config_.retarget_max_phase) {
+    if (g.stance || touchdown_[f].early_ticks > 0 || retry_[f].ticks > 0 ||
+        c.count == kMaxSwingCorrections || g.swing_phase > config_.retarget_max_phase) {
       continue;
     }
     Eigen::Vector3d delta = mpc_.foothold_m(f) - swing_[f].foothold_m() - c.total_m();
@@ -203,8 +206,46 @@ void TrotStack::replanAfterDisturbance(const model::RobotDynamics& dyn) {
   }
 }
 
+double TrotStack::swingPhase(int foot) const {
+  const RiserRetry& r = retry_[foot];
+  if (r.ticks == 0) return gait_.foot(foot).swing_phase;
+  return std::min(1.0, r.ticks * config_.control_dt_s / config_.riser_retry_duration_s);
+}
+
+void TrotStack::startRiserRetry(int foot, const Eigen::Vector3d& hit_m) {
+  // Where the swing was going, with its corrections; along its step (or the heading).
+  Eigen::Vector3d land = swing_[foot].foothold_m() + correction_[foot].total_m();
+  Eigen::Vector2d along = land.head<2>() - swing_[foot].liftoff_m().head<2>();
+  along = along.norm() >= 0.01 ? Eigen::Vector2d(along.normalized())
+                               : Eigen::Vector2d(std::cos(yaw_ref_rad_), std::sin(yaw_ref_rad_));
+  // Clear of the riser: a foot landing just past its edge slips off it.
+  const double past_m = along.dot(land.head<2>() - hit_m.head<2>());
+  if (past_m < config_.riser_landing_past_hit_m) {
+    land.head<2>() += along * (config_.riser_landing_past_hit_m - past_m);
+  }
+  // The riser is at least as high as the hit: the foot comes down onto it or lands early.
+  land.z() = std::max(land.z(), hit_m.z());
+  plan::SwingShape shape;
+  shape.swing_height_m = config_.riser_retry_height_m;
+  shape.retreat_m = -config_.riser_retreat_m * along;
+  shape.retreat_phase = config_.riser_retreat_phase;
+  if (!swing_[foot].start(hit_m, land, config_.riser_retry_duration_s, shape)) return;
+  correction_[foot] = SwingCorrections{};
+  retry_[foot].ticks = 1;
+  ++retry_[foot].count;
+  stepped_s_ = config_.stepped_memory_s;
+  stepped_down_ = false;
+}
+
+bool TrotStack::isTreadStep(const Eigen::Vector3d& from_m, const Eigen::Vector3d& to_m) const {
+  const double rise_m = std::abs(to_m.z() - from_m.z());
+  const double length_m = (to_m - from_m).head<2>().norm();
+  return rise_m >= config_.step_rise_min_m &&
+         rise_m >= std::tan(config_.step_slope_min_rad) * length_m;
+}
+
 PointReference TrotStack::swingReference(int foot) const {
-  const double phase = gait_.foot(foot).swing_phase;
+  const double phase = swingPhase(foot);
   const plan::SwingSample s = swing_[foot].sample(phase);
   PointReference r{s.pos_m, s.vel_m_s, s.acc_m_s2};
   const SwingCorrections& cs = correction_[foot];
@@ -258,9 +299,19 @@ void TrotStack::updateContacts(const model::RobotDynamics& dyn, const control::R
   const bool moving = dyn.com_vel_m_s.head<2>().norm() > config_.stop_speed_m_s ||
                       std::abs(baseYawRate_rad_s(dyn)) > config_.stop_yaw_rate_rad_s;
   const plan::GaitMode before = gait_.mode();
-  // The schedule waits for a foot still extending its swing to find the ground.
-  const bool hold = std::any_of(touchdown_.begin(), touchdown_.end(),
-                                [](const TouchdownState& td) { return td.late_ticks > 0; });
+  // The schedule waits for a foot still extending its swing to find the ground, and for a
+  // restarted swing to end with it (its time left, against the schedule's).
+  bool hold = std::any_of(touchdown_.begin(), touchdown_.end(),
+                          [](const TouchdownState& td) { return td.late_ticks > 0; });
+  const double dt_s = config_.control_dt_s;
+  for (int f = 0; f < kNumFeet; ++f) {
+    if (retry_[f].ticks == 0 || touchdown_[f].early_ticks > 0 || gait_.foot(f).stance) continue;
+    const double retry_left_s = config_.riser_retry_duration_s - retry_[f].ticks * dt_s;
+    const double swing_left_s =
+        (1.0 - gait_.foot(f).swing_phase) * gait_.schedule().swingDuration_s();
+    hold = hold || retry_left_s > swing_left_s + 0.5 * dt_s;
+  }
+  stepped_s_ = std::max(0.0, stepped_s_ - dt_s);
   gait_.update(commanded || (before != plan::GaitMode::Standing && moving), hold);
   t_s_ += config_.control_dt_s;
 
@@ -298,9 +349,20 @@ void TrotStack::updateContacts(const model::RobotDynamics& dyn, const control::R
       Eigen::Vector3d land = mpc_.foothold_m(f);
       const FootGround& fg = foot_ground_[f];
       land.z() = fg.foothold_m.z() + fg.gradient.dot(land.head<2>() - fg.foothold_m.head<2>());
-      swing_[f].start(dyn.foot_pos_m[f], land, gait_.schedule().swingDuration_s());
+      plan::SwingShape shape;
+      shape.swing_height_m =
+          stepped_s_ > 0.0 ? config_.stepped_swing_height_m : config_.swing.swing_height_m;
+      if (stepped_s_ > 0.0 && stepped_down_) {
+        // Going down steps: aim a riser lower, so that the foot finds the next tread in its
+        // swing (an early touchdown) instead of searching for it after the schedule's touchdown
+        // with the CoM running on over the stance feet behind it.
+        land.z() -= config_.stepped_descent_aim_m;
+        shape.swing_height_m = config_.swing.swing_height_m;
+      }
+      swing_[f].start(dyn.foot_pos_m[f], land, gait_.schedule().swingDuration_s(), shape);
       correction_[f] = SwingCorrections{};
       touchdown_[f] = TouchdownState{};
+      retry_[f] = RiserRetry{};
     }
     contacts.stance[f] = g.stance;
     // The cone common to the grounds the foot may stand on (plan/foot_friction_cone.h).
@@ -324,9 +386,20 @@ void TrotStack::applyTouchdownEvents(const model::RobotDynamics& dyn,
     const plan::FootGait& g = gait_.foot(f);
     TouchdownState& td = touchdown_[f];
     const bool sensed = state.foot_contact[f];
+    RiserRetry& retry = retry_[f];
+    if (g.stance) retry.ticks = 0;
     if (!g.stance) {
+      if (retry.ticks > 0) ++retry.ticks;
+      const double phase = swingPhase(f);
+      // A riser: contact in the first half of the swing (past the lift-off's own) restarts it.
+      if (td.early_ticks == 0 && sensed && phase >= config_.riser_hit_min_phase &&
+          phase < config_.early_touchdown_min_phase && retry.count < config_.riser_retries_max) {
+        startRiserRetry(f, dyn.foot_pos_m[f]);
+        touchdown_event_[f] = 4;
+        continue;
+      }
       // Early: contact in the second half of the swing ends it.
-      if (td.early_ticks == 0 && sensed && g.swing_phase >= config_.early_touchdown_min_phase) {
+      if (td.early_ticks == 0 && sensed && phase >= config_.early_touchdown_min_phase) {
         td.early_ticks = 1;
         td.early_ramp = true;
         touchdown_event_[f] = 1;
@@ -359,7 +432,8 @@ void TrotStack::applyTouchdownEvents(const model::RobotDynamics& dyn,
       td.unsensed_ticks = 0;  // landed within the grace: its foothold is known now
       addFoothold(f, dyn.foot_pos_m[f]);
     } else if (td.unsensed_ticks > 0 &&
-               (unanswered || td.unsensed_ticks > config_.late_touchdown_grace_ticks)) {
+               (unanswered || td.unsensed_ticks > config_.late_touchdown_grace_ticks ||
+                stepped_s_ > 0.0)) {
       td.unsensed_ticks = 0;
       td.late_ticks = 1;
       td.late_depth_m = 0.0;
@@ -446,6 +520,16 @@ void TrotStack::addFoothold(int foot, const Eigen::Vector3d& p_m, bool sensed) {
   terrain_.addFoothold(p_m);
   if (!p_m.allFinite()) return;
   FootGround& fg = foot_ground_[foot];
+  if (sensed && isTreadStep(fg.foothold_m, p_m)) {
+    stepped_s_ = config_.stepped_memory_s;
+    stepped_down_ = p_m.z() < fg.foothold_m.z();
+  }
+  if (stepped_s_ > 0.0) {
+    // A tread: level where the foot stands.
+    fg = FootGround{p_m, p_m, Eigen::Vector2d::Zero(), plan::FootFrictionCone{}};
+    if (sensed) history_.add(foot, p_m);
+    return;
+  }
   // The chord runs from where the last one ended: short steps (a slow walk) add up to one.
   const Eigen::Vector3d step = p_m - fg.chord_base_m;
   const double length = step.head<2>().norm();

@@ -180,6 +180,38 @@ struct TrotConfig : CoreConfig {
   double late_touchdown_acc_m_s2 = 20.0;
   double late_touchdown_speed_m_s = 1.2;
   double late_touchdown_depth_m = 0.12;
+  // Steps (issue 11). A contact sensed in a swing's first half (from riser_hit_min_phase, past
+  // the lift-off's own contact, to early_touchdown_min_phase) is a riser hit, not a touchdown:
+  // the swing restarts from where the foot is (plan::SwingShape), backing riser_retreat_m off
+  // along its step, rising riser_retry_height_m above the hit (or the landing, the higher), and
+  // landing at least riser_landing_past_hit_m beyond the hit, over riser_retry_duration_s; the
+  // schedule waits for it, as for a late foot. At most riser_retries_max per swing: a foot still
+  // blocked then goes on as planned.
+  double riser_hit_min_phase = 0.1;
+  double riser_retreat_m = 0.03;
+  double riser_retreat_phase = 0.25;  // the retreat is done by this phase of the retry
+  double riser_retry_height_m = 0.12;
+  double riser_landing_past_hit_m = 0.08;
+  double riser_retry_duration_s = 0.2;
+  int riser_retries_max = 2;
+  // Stepped ground: after a riser hit, or a foot's step whose height change is at least
+  // step_rise_min_m and steeper than step_slope_min_rad (no ramp the feet could climb at mu: a
+  // tread-to-tread step), for stepped_memory_s. There every swing rises stepped_swing_height_m
+  // (a 10 cm riser with room; on the flat, 0.14 m in a 0.2 s swing chattered), and each foot's
+  // ground is level where it stands (a tread): a vertical friction cone, and landing at its
+  // last foothold's height (the chord from one tread to the next tilted the cones 20 deg, and the
+  // feet could not push the trunk up the steps).
+  double step_rise_min_m = 0.05;
+  double step_slope_min_rad = 0.6;
+  double stepped_memory_s = 3.0;
+  double stepped_swing_height_m = 0.14;
+  // Going down (the last tread step went down), the swings keep the flat height and aim this
+  // much below the foot's last tread, so that a foot finds the next tread in its swing: searching
+  // for it after the schedule's touchdown, the CoM ran on over the stance feet behind and the
+  // trot ran away down the steps (4-6 of 12 descents at 0.15-0.3 m/s fell; 9 of 9 at 0.15-0.25
+  // pass aiming 0.1 m lower). On a tread at the expected height the foot lands early (phase
+  // about 0.7), which the contact sensor ends the swing at.
+  double stepped_descent_aim_m = 0.1;
   // A base velocity command below these norms counts as zero (m/s, rad/s).
   double walk_threshold_m_s = 1e-3;
   double walk_threshold_rad_s = 1e-3;
@@ -330,6 +362,19 @@ class TrotStack final : public TaskStack {
     int unsensed_ticks = 0;   // > 0: in the schedule's stance this many ticks, not yet sensed
   };
   std::array<TouchdownState, control::kNumFeet> touchdown_{};
+  // A swing restarted after a riser hit: its own clock, while > 0, instead of the schedule's.
+  struct RiserRetry {
+    int ticks = 0;  // > 0: this many ticks into the restarted swing
+    int count = 0;  // restarts in this swing
+  };
+  std::array<RiserRetry, control::kNumFeet> retry_{};
+  double stepped_s_ = 0.0;     // > 0: on stepped ground for this much longer (s)
+  bool stepped_down_ = false;  // its last tread step went down
+  // The swing phase the foot's reference runs on: the retry's, or the schedule's.
+  double swingPhase(int foot) const;
+  void startRiserRetry(int foot, const Eigen::Vector3d& hit_m);
+  // A step from a foot's last foothold to p: a tread-to-tread one (stepped ground).
+  bool isTreadStep(const Eigen::Vector3d& from_m, const Eigen::Vector3d& to_m) const;
   std::array<int, control::kNumFeet> touchdown_event_{};  // this tick's (TrackingDiagnostics)
   std::array<std::array<double, control::kNumFeet>, 2>
       asked_fz_N_{};  // last tick's, the one before
