@@ -1,7 +1,8 @@
 // The trotting controller (issue 9): 3 s of closed-loop trotting on flat ground without a fall,
 // at the commanded speed, with the feet actually leaving the ground and the limits kept; a tick
 // that allocates nothing through lift-offs, touchdowns and replans; the chicken head (issue 10):
-// 3 s of trotting forward and back with the hand held at a world point by the arm's IK.
+// 3 s of trotting forward and back with the hand held at a world point by the arm's IK; blind on
+// stairs (issue 11): a riser hit restarts the swing over the riser, and later swings rise higher.
 #include <stdexcept>
 #include <string>
 
@@ -120,6 +121,102 @@ TEST(TrotControllerTest, ChickenHeadHoldsTheHandAtItsWorldPointWhileTheBaseTrots
   // The same walk with the arm held at its joint angles carries the hand with the base.
   const WalkAroundTheHand joints = walkAroundTheHand(control::ArmTarget::Joints);
   EXPECT_GT(joints.hand_dev_max_m, 0.08);
+}
+
+struct StepUp {
+  bool fell = false;
+  int riser_hits = 0;              // touchdown events 4
+  int front_feet_on_tread = 0;     // at the end: front feet standing on the 0.1 m tread
+  double raised_apex_min_m = 1.0;  // the lowest swing apex above lift-off after the first hit
+  // The first hit's foot, from the hit to its landing: how far its reference backed off (along
+  // x), its reference's height above the hit when it came forward past the hit again, and its
+  // landing height.
+  int hit_foot = -1;
+  double retreat_m = 0.0, rise_over_hit_m = -1.0, hit_landing_z_m = -1.0;
+  long qp_fallback_ticks = 0, torque_saturated_ticks = 0, friction_violation_ticks = 0;
+};
+
+// Blind, from 0.17 m before the first 10 cm riser of stairs10 (front feet at x = 0.83, the riser
+// at 1.0), 2.5 s of trotting at 0.2 m/s.
+StepUp trotUpTheFirstStep(const TrotConfig& config) {
+  sim::Simulation sim(kModels + "/scenes/stairs10.xml", sim::SimConfig{});
+  model::VectorQ q0 = robot().standPose();
+  q0[0] = 0.6;
+  sim.reset(q0, model::VectorV::Zero());
+  TrotController controller(robot(), config);
+  controller.reset(sim.state());
+  control::JointCommand command;
+  control::OperatorCommand op;
+  op.mode = control::Mode::LocoManipulation;
+  op.base_velocity = Eigen::Vector3d(0.2, 0.0, 0.0);
+  StepUp out;
+  std::array<double, control::kNumFeet> liftoff_z{}, apex_z{};
+  std::array<bool, control::kNumFeet> was_stance{true, true, true, true};
+  std::array<bool, 2> on_tread{};
+  Eigen::Vector3d hit_m = Eigen::Vector3d::Zero();
+  while (sim.time_s() < 2.5 - 1e-9) {
+    controller.compute(sim.state(), op, command);
+    const control::TrackingDiagnostics& d = *controller.tracking();
+    for (int f = 0; f < control::kNumFeet; ++f) {
+      if (d.touchdown_event[f] == 4 && out.riser_hits == 0) {
+        out.hit_foot = f;
+        hit_m = d.foot_pos_m[f];
+      }
+      if (f == out.hit_foot && out.hit_landing_z_m < -0.5) {
+        const Eigen::Vector3d& ref = d.foot_ref_pos_m[f];
+        out.retreat_m = std::max(out.retreat_m, hit_m.x() - ref.x());
+        if (out.rise_over_hit_m < -0.5 && ref.x() > hit_m.x() + 0.005) {
+          out.rise_over_hit_m = ref.z() - hit_m.z();
+        }
+        if (d.stance[f]) out.hit_landing_z_m = d.foot_pos_m[f].z();
+      }
+      if (d.touchdown_event[f] == 4) ++out.riser_hits;
+      if (was_stance[f] && !d.stance[f]) {
+        liftoff_z[f] = d.foot_pos_m[f].z();
+        apex_z[f] = liftoff_z[f];
+      }
+      if (!d.stance[f]) apex_z[f] = std::max(apex_z[f], d.foot_ref_pos_m[f].z());
+      // A whole swing that lifted off after the first hit (restarted ones excluded: their own
+      // apex is above the hit).
+      if (!was_stance[f] && d.stance[f] && out.riser_hits > 0 && liftoff_z[f] > -1.0) {
+        out.raised_apex_min_m = std::min(out.raised_apex_min_m, apex_z[f] - liftoff_z[f]);
+      }
+      if (d.touchdown_event[f] == 4 || out.riser_hits == 0) liftoff_z[f] = -2.0;
+      was_stance[f] = d.stance[f];
+      if (f < 2 && d.stance[f] && sim.state().foot_contact[f] && d.foot_pos_m[f].z() > 0.085) {
+        on_tread[f] = true;  // FL, FR
+      }
+    }
+    if (!sim.stepControlPeriod(command)) {
+      out.fell = true;
+      break;
+    }
+  }
+  out.front_feet_on_tread = on_tread[0] + on_tread[1];
+  out.qp_fallback_ticks = controller.counters().qp_fallback_ticks;
+  out.torque_saturated_ticks = controller.counters().torque_saturated_ticks;
+  out.friction_violation_ticks = controller.counters().friction_violation_ticks;
+  return out;
+}
+
+TEST(TrotControllerTest, ARiserHitRestartsTheSwingOverTheRiserAndRaisesTheNextSwings) {
+  const StepUp up = trotUpTheFirstStep(TrotConfig{});
+  EXPECT_FALSE(up.fell);
+  EXPECT_GE(up.riser_hits, 1);  // the 0.08 m swing's toe meets the riser
+  // The hit foot backs off (3 cm asked), is well above the hit when it comes forward again, and
+  // lands on the tread; then the other front foot gets there too.
+  EXPECT_GE(up.hit_foot, 0);
+  EXPECT_LT(up.hit_foot, 2);
+  EXPECT_GT(up.retreat_m, 0.02);
+  EXPECT_GT(up.rise_over_hit_m, 0.06);
+  EXPECT_GT(up.hit_landing_z_m, 0.085);
+  EXPECT_EQ(up.front_feet_on_tread, 2);
+  // Stepped ground from the first hit on: every later swing rises 0.14 m above the higher end.
+  EXPECT_GT(up.raised_apex_min_m, 0.135);
+  EXPECT_LT(up.raised_apex_min_m, 1.0);  // and there were such swings
+  EXPECT_EQ(up.qp_fallback_ticks, 0);
+  EXPECT_EQ(up.torque_saturated_ticks, 0);
+  EXPECT_EQ(up.friction_violation_ticks, 0);
 }
 
 TEST(TrotControllerTest, RefusesASwingCorrectionThatWouldEndPastTheHorizontalMove) {
