@@ -33,7 +33,7 @@ add_dependencies(fuzz_tests quadarm hqp_solve)
 # The paper's experiments as closed-loop checks: each scenario's own `expect` block decides.
 foreach(scenario stand manip_teleop manip_reach_ground manip_reach_far manip_fast manip_payload
                  manip_push trot_flat trot_push chicken_head mode_switch
-                 trot_ee_moving slope20 slope20_slow)
+                 trot_ee_moving slope20 slope20_slow stairs10_up_down)
   add_test(NAME scenario_${scenario}
            COMMAND quadarm run ${PROJECT_SOURCE_DIR}/scenarios/${scenario}.yaml --headless)
 endforeach()

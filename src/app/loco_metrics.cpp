@@ -125,6 +125,7 @@ const LocoTick& LocoMetrics::update(const LocoTickInput& in) {
   for (int event : in.touchdown_event) {
     sensed_early_touchdowns_ += event == 1;
     extended_swings_ += event == 2;
+    riser_hits_ += event == 4;
   }
   // The ground normal's estimate against the physics, under each stance foot on the ground.
   for (int f = 0; f < kNumFeet; ++f) {
@@ -256,6 +257,7 @@ void LocoMetrics::write(Metrics& m) const {
   m["terrain_normal_err_max_rad"] = normal_err_max_rad_;
   m["sensed_early_touchdowns"] = sensed_early_touchdowns_;
   m["extended_swings"] = extended_swings_;
+  m["riser_hits"] = riser_hits_;
   if (steady_ticks_ > 0) {
     m["vel_track_err_mean_m_s"] = vel_err_sum_ / steady_ticks_;
     m["vel_track_err_max_m_s"] = vel_err_max_;

@@ -68,6 +68,25 @@ TrotStack::TrotStack(const model::RobotModel& model, const TrotConfig& config)
         << config_.swing.horizontal_end_phase - 0.1 << ", got " << config_.retarget_max_phase;
     throw std::invalid_argument(msg.str());
   }
+  // A riser hit's restart must be a swing SwingTrajectory accepts, or no restart would happen.
+  const auto require = [](bool ok, const char* field, const char* expected, double got) {
+    if (ok) return;
+    std::ostringstream msg;
+    msg << "TrotConfig." << field << ": expected " << expected << ", got " << got;
+    throw std::invalid_argument(msg.str());
+  };
+  require(config_.riser_retry_duration_s > 0.0, "riser_retry_duration_s", "> 0 s",
+          config_.riser_retry_duration_s);
+  require(config_.riser_retreat_m > 0.0, "riser_retreat_m", "> 0 m", config_.riser_retreat_m);
+  require(config_.riser_retreat_phase > 0.0 &&
+              config_.riser_retreat_phase < config_.swing.horizontal_end_phase,
+          "riser_retreat_phase", "in (0, swing.horizontal_end_phase)", config_.riser_retreat_phase);
+  require(config_.riser_retry_height_m >= 0.0, "riser_retry_height_m", ">= 0 m",
+          config_.riser_retry_height_m);
+  require(config_.stepped_swing_height_m >= 0.0, "stepped_swing_height_m", ">= 0 m",
+          config_.stepped_swing_height_m);
+  require(config_.riser_hit_min_phase < config_.early_touchdown_min_phase, "riser_hit_min_phase",
+          "below early_touchdown_min_phase", config_.riser_hit_min_phase);
   arm_q_ref_ = Eigen::VectorXd::Zero(kNumArmJoints);
   arm_qd_ref_ = Eigen::VectorXd::Zero(kNumArmJoints);
   swing_task_ = makeTask("swing_feet", kSwingFootRows, 0);

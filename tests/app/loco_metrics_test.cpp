@@ -300,6 +300,7 @@ TEST(LocoMetricsTest, ProgressClimbAndTouchdownEventsOfACourse) {
     if (k == 100) in.touchdown_event = {1, 0, 0, 2};
     if (k == 101) in.touchdown_event = {0, 0, 0, 0};
     if (k == 110) in.touchdown_event = {0, 0, 0, 3};
+    if (k == 120) in.touchdown_event = {4, 0, 4, 0};
     metrics.update(in);
   }
   Metrics m;
@@ -308,6 +309,7 @@ TEST(LocoMetricsTest, ProgressClimbAndTouchdownEventsOfACourse) {
   EXPECT_NEAR(m["climb_z_m"].get<double>(), 0.4 * std::sin(M_PI * 0.5 + 0.0) - 0.05, 1e-2);
   EXPECT_EQ(m["sensed_early_touchdowns"].get<long>(), 1);
   EXPECT_EQ(m["extended_swings"].get<long>(), 1);
+  EXPECT_EQ(m["riser_hits"].get<long>(), 2);
 }
 
 TEST(LocoMetricsTest, TheNormalErrorIsTheLargestAngleUnderAStanceFootOnTheGround) {
@@ -343,7 +345,7 @@ TEST(LocoMetricsTest, EveryKeyWrittenIsInTheCatalogue) {
   }
   Metrics m;
   metrics.write(m);
-  EXPECT_EQ(m.size(), 21u);
+  EXPECT_EQ(m.size(), 22u);
   for (const auto& [key, value] : m.items()) {
     const MetricInfo* info = findMetric(key);
     ASSERT_NE(info, nullptr) << key;

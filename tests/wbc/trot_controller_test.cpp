@@ -237,6 +237,27 @@ TEST(TrotControllerTest, RefusesASwingCorrectionThatWouldEndPastTheHorizontalMov
   EXPECT_NO_THROW(TrotController(robot(), config));
 }
 
+TEST(TrotControllerTest, RefusesARiserRestartThatNoSwingCouldRun) {
+  // The restart's retreat must end inside the horizontal move, or SwingTrajectory would refuse
+  // it and a riser hit would silently go unanswered.
+  TrotConfig config;
+  config.riser_retreat_phase = config.swing.horizontal_end_phase;
+  try {
+    TrotController controller(robot(), config);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("TrotConfig.riser_retreat_phase"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("got 0.85"), std::string::npos) << msg;
+  }
+  config = TrotConfig{};
+  config.riser_retry_duration_s = 0.0;
+  EXPECT_THROW(TrotController(robot(), config), std::invalid_argument);
+  config = TrotConfig{};
+  config.riser_hit_min_phase = config.early_touchdown_min_phase;
+  EXPECT_THROW(TrotController(robot(), config), std::invalid_argument);
+}
+
 TEST(TrotControllerTest, TickAllocatesNothingThroughLiftOffsTouchdownsAndReplans) {
   sim::Simulation sim(kModels + "/scenes/flat.xml", sim::SimConfig{});
   sim.reset(robot().standPose(), model::VectorV::Zero());

@@ -156,7 +156,7 @@ class LocoMetrics {
   Eigen::Vector3d base_start_m_ = Eigen::Vector3d::Zero();
   double progress_x_m_ = 0.0, climb_z_m_ = 0.0;
   double normal_err_max_rad_ = 0.0;
-  long sensed_early_touchdowns_ = 0, extended_swings_ = 0;
+  long sensed_early_touchdowns_ = 0, extended_swings_ = 0, riser_hits_ = 0;
 
   std::vector<Eigen::Vector3d> window_;  // heading-frame [vx, vy, yaw rate], a ring
   int window_next_ = 0;

@@ -96,7 +96,8 @@ struct TrackingDiagnostics {
   std::array<bool, kNumFeet> scheduled_touchdown{};
   // What the contact sensors made of the schedule this tick (docs/wbc.md, "Touchdown events"):
   // 0 nothing, 1 an early touchdown ended the swing, 2 no contact at the scheduled touchdown:
-  // the swing is extended down, 3 an extended swing touched down (or reached its depth).
+  // the swing is extended down, 3 an extended swing touched down (or reached its depth), 4 a
+  // riser hit restarted the swing (a contact in its first half).
   std::array<int, kNumFeet> touchdown_event{};
   // Each foot's estimated ground normal (unit, world; zero when the stack has none): the blind
   // trot's per-foot ground (docs/wbc.md, "Blind terrain").

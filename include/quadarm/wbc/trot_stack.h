@@ -200,7 +200,8 @@ struct TrotConfig : CoreConfig {
   // (a 10 cm riser with room; on the flat, 0.14 m in a 0.2 s swing chattered), and each foot's
   // ground is level where it stands (a tread): a vertical friction cone, and landing at its
   // last foothold's height (the chord from one tread to the next tilted the cones 20 deg, and the
-  // feet could not push the trunk up the steps).
+  // feet could not push the trunk up the steps); and a foot not sensed at its scheduled
+  // touchdown searches at once, without late_touchdown_grace_ticks (a step down is likely).
   double step_rise_min_m = 0.05;
   double step_slope_min_rad = 0.6;
   double stepped_memory_s = 3.0;

@@ -1,0 +1,29 @@
+# Issue 11: blind trot up the four 10 cm steps (30 cm treads, friction 0.6) onto the 0.5 m
+# landing, across it and down the four steps on its far side, onto the floor beyond (the base
+# past x = 5.2 m: the last riser is at 4.9), at 0.2 m/s, the hand held in the heading frame. The
+# controller block is the flat scenarios' own. The toes meet the risers (riser hits restart the
+# swings over them), and from the first one on the ground counts as stepped: higher swings,
+# level treads, swings aimed below the tread going down (docs/wbc.md, "Blind terrain",
+# "Stairs"). The slip and chatter bounds are regression guards at about 1.5-2 times today's
+# (0.045 m, 829 ticks: 4.9 % of the run), not claims of quality: feet that land on a tread's
+# edge slide off it, and the raised swings and the restarts step the torques.
+format_version: 1
+name: stairs10_up_down
+description: Blind trot up four 10 cm steps, across the landing and down four, hand held
+scene: stairs10
+duration_s: 34.0
+initial: {mode: locomanipulation}
+controller: {type: wbc}
+timeline:
+  - {at_s: 0.5, arm_target: heading}
+  - {at_s: 1.0, for_s: 32.0, base_velocity: {vx_m_s: 0.2}}
+expect:
+  fell: false
+  climb_z_m: {min: 0.48}
+  progress_x_m: {min: 5.2}
+  qp_fallback_ticks: {max: 0}
+  friction_violation_ticks: {max: 0}
+  torque_saturated_ticks: {max: 0}
+  nonfinite_state_ticks: {max: 0}
+  stance_slip_max_m: {max: 0.08}
+  torque_chatter_ticks: {max: 1250}
