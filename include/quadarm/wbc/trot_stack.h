@@ -202,8 +202,12 @@ struct TrotConfig : CoreConfig {
   // last foothold's height (the chord from one tread to the next tilted the cones 20 deg, and the
   // feet could not push the trunk up the steps); and a foot not sensed at its scheduled
   // touchdown searches at once, without late_touchdown_grace_ticks (a step down is likely).
+  // 0.45 rad (tan 0.48): steeper than atan(mu) = 0.42 for mu 0.45, and than the 20 deg ramp
+  // (tan 0.36), whose steps never read steeper than the ramp; at 0.6 rad a 10 cm step down in a
+  // 0.3 m/s step (15 cm, tan 0.67 < tan 0.6 = 0.68) was not seen as one, the descent was
+  // searched for, and all three 0.3 m/s descents ran away (all 12 variants pass at 0.45).
   double step_rise_min_m = 0.05;
-  double step_slope_min_rad = 0.6;
+  double step_slope_min_rad = 0.45;
   double stepped_memory_s = 3.0;
   double stepped_swing_height_m = 0.14;
   // Going down (the last tread step went down), the swings keep the flat height and aim this
