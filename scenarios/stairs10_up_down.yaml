@@ -5,7 +5,7 @@
 # swings over them), and from the first one on the ground counts as stepped: higher swings,
 # level treads, swings aimed below the tread going down (docs/wbc.md, "Blind terrain",
 # "Stairs"). The slip and chatter bounds are regression guards at about 1.5-2 times today's
-# (0.045 m, 818 ticks: 4.8 % of the run), not claims of quality: feet that land on a tread's
+# (0.045 m, 749 ticks: 4.4 % of the run), not claims of quality: feet that land on a tread's
 # edge slide off it, and the raised swings and the restarts step the torques.
 format_version: 1
 name: stairs10_up_down

@@ -138,7 +138,7 @@ const std::vector<MetricInfo>& metricCatalogue() {
       {"extended_swings", MetricType::Number,
        "swings extended down past their scheduled touchdown (no contact sensed there)"},
       {"riser_hits", MetricType::Number,
-       "swings restarted over a riser (a contact sensed in the swing's first half)"},
+       "restarts of a swing over a riser (a contact sensed in the swing's first half)"},
       {"ee_pos_dev_max_m", MetricType::Number,
        "largest distance of the simulated hand from its world target while walking (m)"},
       {"ee_pos_dev_rms_m", MetricType::Number,

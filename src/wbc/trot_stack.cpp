@@ -21,6 +21,8 @@ constexpr int kLevelSafeSet = 0;
 constexpr int kLevelSwingArm = 1;
 constexpr int kLevelOrientation = 2;
 constexpr int kLevelMomentum = 3;
+// A step shorter than this (m) is in place: its direction is the heading's.
+constexpr double kStepInPlace_m = 0.01;
 
 // The base's yaw rate (world z of its angular velocity); qvel[3:6] is in the base frame.
 double baseYawRate_rad_s(const model::RobotDynamics& dyn) {
@@ -70,7 +72,7 @@ TrotStack::TrotStack(const model::RobotModel& model, const TrotConfig& config)
   }
   // A riser hit's restart must be a swing SwingTrajectory accepts, or no restart would happen.
   const auto require = [](bool ok, const char* field, const char* expected, double got) {
-    if (ok) return;
+    if (ok && std::isfinite(got)) return;
     std::ostringstream msg;
     msg << "TrotConfig." << field << ": expected " << expected << ", got " << got;
     throw std::invalid_argument(msg.str());
@@ -85,8 +87,19 @@ TrotStack::TrotStack(const model::RobotModel& model, const TrotConfig& config)
           config_.riser_retry_height_m);
   require(config_.stepped_swing_height_m >= 0.0, "stepped_swing_height_m", ">= 0 m",
           config_.stepped_swing_height_m);
-  require(config_.riser_hit_min_phase < config_.early_touchdown_min_phase, "riser_hit_min_phase",
-          "below early_touchdown_min_phase", config_.riser_hit_min_phase);
+  // Above 0: the lift-off's own contact (sensed a tick late) would restart every swing.
+  require(config_.riser_hit_min_phase > 0.0 &&
+              config_.riser_hit_min_phase < config_.early_touchdown_min_phase,
+          "riser_hit_min_phase", "in (0, early_touchdown_min_phase)", config_.riser_hit_min_phase);
+  require(config_.riser_landing_past_hit_m >= 0.0, "riser_landing_past_hit_m", ">= 0 m",
+          config_.riser_landing_past_hit_m);
+  require(config_.riser_rise_min_m >= 0.0, "riser_rise_min_m", ">= 0 m", config_.riser_rise_min_m);
+  require(config_.stepped_descent_aim_m >= 0.0, "stepped_descent_aim_m", ">= 0 m",
+          config_.stepped_descent_aim_m);
+  require(config_.step_rise_min_m > 0.0, "step_rise_min_m", "> 0 m", config_.step_rise_min_m);
+  require(config_.step_slope_min_rad > 0.0 && config_.step_slope_min_rad < 1.5,
+          "step_slope_min_rad", "in (0, 1.5) rad", config_.step_slope_min_rad);
+  require(config_.stepped_memory_s >= 0.0, "stepped_memory_s", ">= 0 s", config_.stepped_memory_s);
   arm_q_ref_ = Eigen::VectorXd::Zero(kNumArmJoints);
   arm_qd_ref_ = Eigen::VectorXd::Zero(kNumArmJoints);
   swing_task_ = makeTask("swing_feet", kSwingFootRows, 0);
@@ -231,12 +244,13 @@ double TrotStack::swingPhase(int foot) const {
   return std::min(1.0, r.ticks * config_.control_dt_s / config_.riser_retry_duration_s);
 }
 
-void TrotStack::startRiserRetry(int foot, const Eigen::Vector3d& hit_m) {
+bool TrotStack::startRiserRetry(int foot, const Eigen::Vector3d& hit_m) {
   // Where the swing was going, with its corrections; along its step (or the heading).
   Eigen::Vector3d land = swing_[foot].foothold_m() + correction_[foot].total_m();
   Eigen::Vector2d along = land.head<2>() - swing_[foot].liftoff_m().head<2>();
-  along = along.norm() >= 0.01 ? Eigen::Vector2d(along.normalized())
-                               : Eigen::Vector2d(std::cos(yaw_ref_rad_), std::sin(yaw_ref_rad_));
+  along = along.norm() >= kStepInPlace_m
+              ? Eigen::Vector2d(along.normalized())
+              : Eigen::Vector2d(std::cos(yaw_ref_rad_), std::sin(yaw_ref_rad_));
   // Clear of the riser: a foot landing just past its edge slips off it.
   const double past_m = along.dot(land.head<2>() - hit_m.head<2>());
   if (past_m < config_.riser_landing_past_hit_m) {
@@ -248,12 +262,18 @@ void TrotStack::startRiserRetry(int foot, const Eigen::Vector3d& hit_m) {
   shape.swing_height_m = config_.riser_retry_height_m;
   shape.retreat_m = -config_.riser_retreat_m * along;
   shape.retreat_phase = config_.riser_retreat_phase;
-  if (!swing_[foot].start(hit_m, land, config_.riser_retry_duration_s, shape)) return;
+  if (!swing_[foot].start(hit_m, land, config_.riser_retry_duration_s, shape)) return false;
   correction_[foot] = SwingCorrections{};
   retry_[foot].ticks = 1;
+  retry_[foot].left_contact = false;
   ++retry_[foot].count;
-  stepped_s_ = config_.stepped_memory_s;
-  stepped_down_ = false;
+  // A hit above the foot's tread is a riser: stepped ground, going up. A scuff at the tread's
+  // own height (a toe grazing the edge it steps off, on the way down) changes neither.
+  if (hit_m.z() > foot_ground_[foot].foothold_m.z() + config_.riser_rise_min_m) {
+    stepped_s_ = config_.stepped_memory_s;
+    stepped_down_ = false;
+  }
+  return true;
 }
 
 bool TrotStack::isTreadStep(const Eigen::Vector3d& from_m, const Eigen::Vector3d& to_m) const {
@@ -319,18 +339,19 @@ void TrotStack::updateContacts(const model::RobotDynamics& dyn, const control::R
                       std::abs(baseYawRate_rad_s(dyn)) > config_.stop_yaw_rate_rad_s;
   const plan::GaitMode before = gait_.mode();
   // The schedule waits for a foot still extending its swing to find the ground, and for a
-  // restarted swing to end with it (its time left, against the schedule's).
+  // restarted swing to end: on the schedule's last swing tick, where the other swing feet's
+  // references are at rest (held mid-swing, a reference stood still with its velocity kept, and
+  // the foot's PD pulled it ahead of it).
   bool hold = std::any_of(touchdown_.begin(), touchdown_.end(),
                           [](const TouchdownState& td) { return td.late_ticks > 0; });
-  const double dt_s = config_.control_dt_s;
   for (int f = 0; f < kNumFeet; ++f) {
     if (retry_[f].ticks == 0 || touchdown_[f].early_ticks > 0 || gait_.foot(f).stance) continue;
-    const double retry_left_s = config_.riser_retry_duration_s - retry_[f].ticks * dt_s;
+    const double retry_left_s = config_.riser_retry_duration_s - retry_[f].ticks * dt;
     const double swing_left_s =
         (1.0 - gait_.foot(f).swing_phase) * gait_.schedule().swingDuration_s();
-    hold = hold || retry_left_s > swing_left_s + 0.5 * dt_s;
+    hold = hold || (retry_left_s > 0.5 * dt && swing_left_s < 1.5 * dt);
   }
-  stepped_s_ = std::max(0.0, stepped_s_ - dt_s);
+  stepped_s_ = std::max(0.0, stepped_s_ - dt);
   gait_.update(commanded || (before != plan::GaitMode::Standing && moving), hold);
   t_s_ += config_.control_dt_s;
 
@@ -398,7 +419,11 @@ void TrotStack::updateContacts(const model::RobotDynamics& dyn, const control::R
 void TrotStack::applyTouchdownEvents(const model::RobotDynamics& dyn,
                                      const control::RobotState& state, Contacts& contacts) {
   touchdown_event_.fill(0);
-  if (!state.contact_sensed || gait_.mode() == plan::GaitMode::Standing) return;
+  if (!state.contact_sensed || gait_.mode() == plan::GaitMode::Standing) {
+    // Without the sensors a restart's clock would stop, and the schedule wait for it.
+    retry_.fill(RiserRetry{});
+    return;
+  }
   const double n = std::max(1, config_.gait.contact_ramp_ticks);
   const double dt = config_.control_dt_s;
   for (int f = 0; f < kNumFeet; ++f) {
@@ -410,10 +435,14 @@ void TrotStack::applyTouchdownEvents(const model::RobotDynamics& dyn,
     if (!g.stance) {
       if (retry.ticks > 0) ++retry.ticks;
       const double phase = swingPhase(f);
+      // A restart begins against the riser: only a new contact, after the foot left it, is a
+      // new hit.
+      if (retry.ticks > 0 && !sensed) retry.left_contact = true;
+      const bool new_contact = retry.ticks == 0 || retry.left_contact;
       // A riser: contact in the first half of the swing (past the lift-off's own) restarts it.
-      if (td.early_ticks == 0 && sensed && phase >= config_.riser_hit_min_phase &&
-          phase < config_.early_touchdown_min_phase && retry.count < config_.riser_retries_max) {
-        startRiserRetry(f, dyn.foot_pos_m[f]);
+      if (td.early_ticks == 0 && sensed && new_contact && phase >= config_.riser_hit_min_phase &&
+          phase < config_.early_touchdown_min_phase && retry.count < config_.riser_retries_max &&
+          startRiserRetry(f, dyn.foot_pos_m[f])) {
         touchdown_event_[f] = 4;
         continue;
       }
@@ -555,8 +584,8 @@ void TrotStack::addFoothold(int foot, const Eigen::Vector3d& p_m, bool sensed) {
   const bool chord_valid = length >= config_.foot_slope_min_step_m;
   // The line the foot looks ahead along: its step's, or the heading's for a step in place.
   const Eigen::Vector2d along =
-      length >= 0.01 ? Eigen::Vector2d(step.head<2>() / length)
-                     : Eigen::Vector2d(std::cos(yaw_ref_rad_), std::sin(yaw_ref_rad_));
+      length >= kStepInPlace_m ? Eigen::Vector2d(step.head<2>() / length)
+                               : Eigen::Vector2d(std::cos(yaw_ref_rad_), std::sin(yaw_ref_rad_));
   const Eigen::Vector2d chord = chord_valid ? stepGradient(step, along) : fg.gradient;
   const Eigen::Vector3d* ahead =
       history_.nearestAhead(foot, p_m, along,

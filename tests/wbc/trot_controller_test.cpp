@@ -125,9 +125,11 @@ TEST(TrotControllerTest, ChickenHeadHoldsTheHandAtItsWorldPointWhileTheBaseTrots
 
 struct StepUp {
   bool fell = false;
-  int riser_hits = 0;              // touchdown events 4
-  int front_feet_on_tread = 0;     // at the end: front feet standing on the 0.1 m tread
-  double raised_apex_min_m = 1.0;  // the lowest swing apex above lift-off after the first hit
+  int riser_hits = 0;           // touchdown events 4
+  int front_feet_on_tread = 0;  // front feet that stood on the 0.1 m tread (sensed, in stance)
+  // The lowest swing apex above the floor of the swings from the floor to the floor (a flat
+  // swing rises 0.08 m there) that lifted off after the first hit; 1 with none.
+  double raised_apex_min_m = 1.0;
   // The first hit's foot, from the hit to its landing: how far its reference backed off (along
   // x), its reference's height above the hit when it came forward past the hit again, and its
   // landing height.
@@ -177,8 +179,10 @@ StepUp trotUpTheFirstStep(const TrotConfig& config) {
       }
       if (!d.stance[f]) apex_z[f] = std::max(apex_z[f], d.foot_ref_pos_m[f].z());
       // A whole swing that lifted off after the first hit (restarted ones excluded: their own
-      // apex is above the hit).
-      if (!was_stance[f] && d.stance[f] && out.riser_hits > 0 && liftoff_z[f] > -1.0) {
+      // apex is above the hit), from the floor to the floor.
+      const bool floor_to_floor =
+          liftoff_z[f] > -1.0 && liftoff_z[f] < 0.02 && d.foot_pos_m[f].z() < 0.02;
+      if (!was_stance[f] && d.stance[f] && out.riser_hits > 0 && floor_to_floor) {
         out.raised_apex_min_m = std::min(out.raised_apex_min_m, apex_z[f] - liftoff_z[f]);
       }
       if (d.touchdown_event[f] == 4 || out.riser_hits == 0) liftoff_z[f] = -2.0;
@@ -211,7 +215,7 @@ TEST(TrotControllerTest, ARiserHitRestartsTheSwingOverTheRiserAndRaisesTheNextSw
   EXPECT_GT(up.rise_over_hit_m, 0.06);
   EXPECT_GT(up.hit_landing_z_m, 0.085);
   EXPECT_EQ(up.front_feet_on_tread, 2);
-  // Stepped ground from the first hit on: every later swing rises 0.14 m above the higher end.
+  // Stepped ground from the first hit on: the hind feet, still on the floor, swing 0.14 m high.
   EXPECT_GT(up.raised_apex_min_m, 0.135);
   EXPECT_LT(up.raised_apex_min_m, 1.0);  // and there were such swings
   EXPECT_EQ(up.qp_fallback_ticks, 0);

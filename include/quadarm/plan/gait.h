@@ -98,8 +98,8 @@ class Gait {
   void reset();
   // One control tick. walk_requested: the operator commands a non-zero base velocity.
   // hold: the schedule's clock stays where it is this tick (a foot that should have landed is
-  // still looking for the ground: the other pair must not lift off before it has). Nothing lifts
-  // off or touches down in a held tick.
+  // still looking for the ground, or a swing restarted over a riser is not done: the other pair
+  // must not lift off before it has landed). Nothing lifts off or touches down in a held tick.
   void update(bool walk_requested, bool hold = false);
 
   GaitMode mode() const { return mode_; }

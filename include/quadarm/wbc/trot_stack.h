@@ -194,6 +194,9 @@ struct TrotConfig : CoreConfig {
   double riser_landing_past_hit_m = 0.08;
   double riser_retry_duration_s = 0.2;
   int riser_retries_max = 2;
+  // A hit this far above the foot's last foothold (m) is a riser going up: stepped ground, and
+  // not a descent. A lower one (a toe grazing the edge it steps off) changes neither.
+  double riser_rise_min_m = 0.02;
   // Stepped ground: after a riser hit, or a foot's step whose height change is at least
   // step_rise_min_m and steeper than step_slope_min_rad (no ramp the feet could climb at mu: a
   // tread-to-tread step), for stepped_memory_s. There every swing rises stepped_swing_height_m
@@ -369,15 +372,17 @@ class TrotStack final : public TaskStack {
   std::array<TouchdownState, control::kNumFeet> touchdown_{};
   // A swing restarted after a riser hit: its own clock, while > 0, instead of the schedule's.
   struct RiserRetry {
-    int ticks = 0;  // > 0: this many ticks into the restarted swing
-    int count = 0;  // restarts in this swing
+    int ticks = 0;              // > 0: its clock (1 on the restart's tick)
+    int count = 0;              // restarts in this swing
+    bool left_contact = false;  // the foot has been off the riser since the restart
   };
   std::array<RiserRetry, control::kNumFeet> retry_{};
   double stepped_s_ = 0.0;     // > 0: on stepped ground for this much longer (s)
   bool stepped_down_ = false;  // its last tread step went down
   // The swing phase the foot's reference runs on: the retry's, or the schedule's.
   double swingPhase(int foot) const;
-  void startRiserRetry(int foot, const Eigen::Vector3d& hit_m);
+  // False (nothing changed) if the restarted swing is refused.
+  bool startRiserRetry(int foot, const Eigen::Vector3d& hit_m);
   // A step from a foot's last foothold to p: a tread-to-tread one (stepped ground).
   bool isTreadStep(const Eigen::Vector3d& from_m, const Eigen::Vector3d& to_m) const;
   std::array<int, control::kNumFeet> touchdown_event_{};  // this tick's (TrackingDiagnostics)
