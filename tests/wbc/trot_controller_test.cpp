@@ -136,6 +136,9 @@ struct StepUp {
   int hit_foot = -1;
   double retreat_m = 0.0, rise_over_hit_m = -1.0, hit_landing_z_m = -1.0;
   long qp_fallback_ticks = 0, torque_saturated_ticks = 0, friction_violation_ticks = 0;
+  // Heap allocations in the ticks after the first: through the restarts, the stepped ground's
+  // footholds and the shaped swings.
+  std::size_t allocations = 0;
 };
 
 // Blind, from 0.17 m before the first 10 cm riser of stairs10 (front feet at x = 0.83, the riser
@@ -156,8 +159,13 @@ StepUp trotUpTheFirstStep(const TrotConfig& config) {
   std::array<bool, control::kNumFeet> was_stance{true, true, true, true};
   std::array<bool, 2> on_tread{};
   Eigen::Vector3d hit_m = Eigen::Vector3d::Zero();
+  controller.compute(sim.state(), op, command);
   while (sim.time_s() < 2.5 - 1e-9) {
-    controller.compute(sim.state(), op, command);
+    {
+      test::AllocationScope scope;
+      controller.compute(sim.state(), op, command);
+      out.allocations += scope.allocations();
+    }
     const control::TrackingDiagnostics& d = *controller.tracking();
     for (int f = 0; f < control::kNumFeet; ++f) {
       if (d.touchdown_event[f] == 4 && out.riser_hits == 0) {
@@ -221,6 +229,7 @@ TEST(TrotControllerTest, ARiserHitRestartsTheSwingOverTheRiserAndRaisesTheNextSw
   EXPECT_EQ(up.qp_fallback_ticks, 0);
   EXPECT_EQ(up.torque_saturated_ticks, 0);
   EXPECT_EQ(up.friction_violation_ticks, 0);
+  EXPECT_EQ(up.allocations, 0u);
 }
 
 TEST(TrotControllerTest, RefusesASwingCorrectionThatWouldEndPastTheHorizontalMove) {
