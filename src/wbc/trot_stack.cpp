@@ -247,10 +247,7 @@ double TrotStack::swingPhase(int foot) const {
 bool TrotStack::startRiserRetry(int foot, const Eigen::Vector3d& hit_m) {
   // Where the swing was going, with its corrections; along its step (or the heading).
   Eigen::Vector3d land = swing_[foot].foothold_m() + correction_[foot].total_m();
-  Eigen::Vector2d along = land.head<2>() - swing_[foot].liftoff_m().head<2>();
-  along = along.norm() >= kStepInPlace_m
-              ? Eigen::Vector2d(along.normalized())
-              : Eigen::Vector2d(std::cos(yaw_ref_rad_), std::sin(yaw_ref_rad_));
+  const Eigen::Vector2d along = stepDirection(land.head<2>() - swing_[foot].liftoff_m().head<2>());
   // Clear of the riser: a foot landing just past its edge slips off it.
   const double past_m = along.dot(land.head<2>() - hit_m.head<2>());
   if (past_m < config_.riser_landing_past_hit_m) {
@@ -274,6 +271,13 @@ bool TrotStack::startRiserRetry(int foot, const Eigen::Vector3d& hit_m) {
     stepped_down_ = false;
   }
   return true;
+}
+
+Eigen::Vector2d TrotStack::stepDirection(const Eigen::Vector2d& step_m) const {
+  const double length_m = step_m.norm();
+  if (length_m < kStepInPlace_m)
+    return Eigen::Vector2d(std::cos(yaw_ref_rad_), std::sin(yaw_ref_rad_));
+  return step_m / length_m;
 }
 
 bool TrotStack::isTreadStep(const Eigen::Vector3d& from_m, const Eigen::Vector3d& to_m) const {
@@ -580,12 +584,9 @@ void TrotStack::addFoothold(int foot, const Eigen::Vector3d& p_m, bool sensed) {
   }
   // The chord runs from where the last one ended: short steps (a slow walk) add up to one.
   const Eigen::Vector3d step = p_m - fg.chord_base_m;
-  const double length = step.head<2>().norm();
-  const bool chord_valid = length >= config_.foot_slope_min_step_m;
-  // The line the foot looks ahead along: its step's, or the heading's for a step in place.
-  const Eigen::Vector2d along =
-      length >= kStepInPlace_m ? Eigen::Vector2d(step.head<2>() / length)
-                               : Eigen::Vector2d(std::cos(yaw_ref_rad_), std::sin(yaw_ref_rad_));
+  const bool chord_valid = step.head<2>().norm() >= config_.foot_slope_min_step_m;
+  // The line the foot looks ahead along.
+  const Eigen::Vector2d along = stepDirection(step.head<2>());
   const Eigen::Vector2d chord = chord_valid ? stepGradient(step, along) : fg.gradient;
   const Eigen::Vector3d* ahead =
       history_.nearestAhead(foot, p_m, along,

@@ -383,6 +383,8 @@ class TrotStack final : public TaskStack {
   double swingPhase(int foot) const;
   // False (nothing changed) if the restarted swing is refused.
   bool startRiserRetry(int foot, const Eigen::Vector3d& hit_m);
+  // The unit direction of a horizontal step (m), or the heading's for a step in place.
+  Eigen::Vector2d stepDirection(const Eigen::Vector2d& step_m) const;
   // A step from a foot's last foothold to p: a tread-to-tread one (stepped ground).
   bool isTreadStep(const Eigen::Vector3d& from_m, const Eigen::Vector3d& to_m) const;
   std::array<int, control::kNumFeet> touchdown_event_{};  // this tick's (TrackingDiagnostics)
