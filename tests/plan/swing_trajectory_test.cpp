@@ -3,6 +3,7 @@
 // and input checks.
 #include "quadarm/plan/swing_trajectory.h"
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -48,12 +49,14 @@ SwingTrajectory makeRetry() {
   return swing;
 }
 
-// Each finite-difference test runs with the horizontal move over the whole swing and ending early.
-constexpr double kHorizontalEndPhases[] = {1.0, 0.85};
+// Each finite-difference test runs with the horizontal move over the whole swing, ending early,
+// and with a riser hit's retreat in front of it.
+std::array<SwingTrajectory, 3> finiteDifferenceSwings() {
+  return {makeSwing(0.01, 1.0), makeSwing(0.01, 0.85), makeRetry()};
+}
 
 TEST(SwingTrajectory, VelocityIsTheTimeDerivativeOfPosition) {
-  for (double end_phase : kHorizontalEndPhases) {
-    const SwingTrajectory swing = makeSwing(0.01, end_phase);
+  for (const SwingTrajectory& swing : finiteDifferenceSwings()) {
     for (int i = 1; i < 300; ++i) {
       const double t = kSwingDuration_s * i / 300.0;
       const Eigen::Vector3d fd =
@@ -65,8 +68,7 @@ TEST(SwingTrajectory, VelocityIsTheTimeDerivativeOfPosition) {
 }
 
 TEST(SwingTrajectory, AccelerationIsTheTimeDerivativeOfVelocity) {
-  for (double end_phase : kHorizontalEndPhases) {
-    const SwingTrajectory swing = makeSwing(0.01, end_phase);
+  for (const SwingTrajectory& swing : finiteDifferenceSwings()) {
     for (int i = 1; i < 300; ++i) {
       const double t = kSwingDuration_s * i / 300.0;
       const Eigen::Vector3d fd =
@@ -208,20 +210,9 @@ TEST(SwingTrajectory, RefusesABadStartAndKeepsTheLastSwing) {
   EXPECT_LT((swing.foothold_m() - kFoothold_m).norm(), 1e-15);
 }
 
-TEST(SwingTrajectory, ARetreatingSwingIsC2AgainstFiniteDifferences) {
+// Its derivatives against finite differences: with the others, above.
+TEST(SwingTrajectory, ARetreatingSwingIsC2AcrossTheEndOfItsRetreat) {
   const SwingTrajectory swing = makeRetry();
-  for (int i = 1; i < 300; ++i) {
-    const double t = kSwingDuration_s * i / 300.0;
-    const Eigen::Vector3d fd_vel =
-        (swing.sampleAt(t + kFdStep_s).pos_m - swing.sampleAt(t - kFdStep_s).pos_m) /
-        (2.0 * kFdStep_s);
-    EXPECT_LT((fd_vel - swing.sampleAt(t).vel_m_s).norm(), 1e-6) << "t = " << t;
-    const Eigen::Vector3d fd_acc =
-        (swing.sampleAt(t + kAccFdStep_s).vel_m_s - swing.sampleAt(t - kAccFdStep_s).vel_m_s) /
-        (2.0 * kAccFdStep_s);
-    EXPECT_LT((fd_acc - swing.sampleAt(t).acc_m_s2).norm(), 1e-4) << "t = " << t;
-  }
-  // Across the end of the retreat: position, velocity and acceleration continuous.
   const double eps = 1e-9;
   const SwingSample before = swing.sample(0.25 - eps), after = swing.sample(0.25 + eps);
   EXPECT_LT((before.pos_m - after.pos_m).norm(), 1e-8);
