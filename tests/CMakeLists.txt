@@ -20,7 +20,7 @@ target_compile_definitions(app_tests PRIVATE QUADARM_HQP_SOLVE="$<TARGET_FILE:hq
 quadarm_test(wbc_tests SOURCES wbc/stand_controller_test.cpp wbc/tasks_test.cpp
                         wbc/manipulation_controller_test.cpp wbc/trot_controller_test.cpp
                         wbc/mode_supervisor_test.cpp wbc/arm_holding_torque_test.cpp
-                        wbc/payload_observer_test.cpp
+                        wbc/payload_observer_test.cpp wbc/loco_tasks_test.cpp
              LIBS quadarm_wbc quadarm_sim)
 add_dependencies(app_tests quadarm hqp_solve)
 

@@ -151,6 +151,7 @@ void TrotStack::reset(const model::RobotDynamics& dyn, const model::VectorQ& q) 
   touchdown_.fill(TouchdownState{});
   touchdown_event_.fill(0);
   retry_.fill(RiserRetry{});
+  swing_trunk_relative_.fill(false);
   stepped_s_ = 0.0;
   stepped_down_ = false;
   ticks_since_plan_ = 0;
@@ -260,6 +261,7 @@ bool TrotStack::startRiserRetry(int foot, const Eigen::Vector3d& hit_m) {
   shape.retreat_m = -config_.riser_retreat_m * along;
   shape.retreat_phase = config_.riser_retreat_phase;
   if (!swing_[foot].start(hit_m, land, config_.riser_retry_duration_s, shape)) return false;
+  swing_trunk_relative_[foot] = config_.stepped_swings_trunk_relative;
   correction_[foot] = SwingCorrections{};
   retry_[foot].ticks = 1;
   retry_[foot].left_contact = false;
@@ -404,6 +406,7 @@ void TrotStack::updateContacts(const model::RobotDynamics& dyn, const control::R
         shape.swing_height_m = config_.swing.swing_height_m;
       }
       swing_[f].start(dyn.foot_pos_m[f], land, gait_.schedule().swingDuration_s(), shape);
+      swing_trunk_relative_[f] = config_.stepped_swings_trunk_relative && stepped_s_ > 0.0;
       correction_[f] = SwingCorrections{};
       touchdown_[f] = TouchdownState{};
       retry_[f] = RiserRetry{};
@@ -516,6 +519,15 @@ void TrotStack::applyTouchdownEvents(const model::RobotDynamics& dyn,
       td.late_ramp_ticks = late >= 1.0 ? 0 : td.late_ramp_ticks + 1;
     }
   }
+}
+
+Eigen::Matrix<double, 6, 1> TrotStack::plannedTrunkAcceleration(const model::RobotDynamics& dyn,
+                                                                const model::VectorV& v) const {
+  Eigen::Matrix<double, 6, 1> vdot;
+  vdot.head<3>() = comAccelerationCommand(dyn, com_ref_, config_.momentum_gains);
+  vdot.tail<3>() = dyn.base_R.transpose() *
+                   baseOrientationCommand(dyn, v, orientation_ref_, config_.orientation_gains);
+  return vdot;
 }
 
 PointReference TrotStack::lateSwingReference(int foot) const {
@@ -690,7 +702,11 @@ void TrotStack::updateLevels(const TickContext& tick, std::span<qp::Task> levels
   arm_qd_ref_ = arm_.qdRef_rad_s();
 
   updateBaseSafeSetTask(dyn, tick.v, tick.contacts, safe_set_, levels[kLevelSafeSet]);
-  updateSwingFootTask(dyn, tick.v, tick.contacts, foot_ref_, config_.swing_gains, swing_task_);
+  // A search for a late tread follows the paper's rows (TrotConfig::stepped_swings_trunk_relative).
+  std::array<bool, kNumFeet> trunk_relative = swing_trunk_relative_;
+  for (int f = 0; f < kNumFeet; ++f) trunk_relative[f] &= touchdown_[f].late_ticks == 0;
+  updateSwingFootTask(dyn, tick.v, tick.contacts, foot_ref_, config_.swing_gains, trunk_relative,
+                      plannedTrunkAcceleration(dyn, tick.v), swing_task_);
   updateJointPdTask(tick.q, tick.v, kFirstArmJoint, kNumArmJoints, arm_q_ref_, arm_qd_ref_,
                     config_.arm_gains, arm_task_);
   copyRowsInto({&swing_task_, &arm_task_}, levels[kLevelSwingArm]);

@@ -139,6 +139,8 @@ struct StepUp {
   // Heap allocations in the ticks after the first: through the restarts, the stepped ground's
   // footholds and the shaped swings.
   std::size_t allocations = 0;
+  // Ticks whose contact forces hold up less than a third of the robot's weight: the trunk falls.
+  int unloaded_ticks = 0;
 };
 
 // Blind, from 0.17 m before the first 10 cm riser of stairs10 (front feet at x = 0.83, the riser
@@ -167,6 +169,9 @@ StepUp trotUpTheFirstStep(const TrotConfig& config) {
       out.allocations += scope.allocations();
     }
     const control::TrackingDiagnostics& d = *controller.tracking();
+    double normal_N = 0.0;
+    for (int f = 0; f < control::kNumFeet; ++f) normal_N += d.foot_force_N[f].z();
+    if (sim.time_s() > 0.2 && normal_N < robot().totalMass_kg() * 9.81 / 3.0) ++out.unloaded_ticks;
     for (int f = 0; f < control::kNumFeet; ++f) {
       if (d.touchdown_event[f] == 4 && out.riser_hits == 0) {
         out.hit_foot = f;
@@ -226,6 +231,10 @@ TEST(TrotControllerTest, ARiserHitRestartsTheSwingOverTheRiserAndRaisesTheNextSw
   // Stepped ground from the first hit on: the hind feet, still on the floor, swing 0.14 m high.
   EXPECT_GT(up.raised_apex_min_m, 0.135);
   EXPECT_LT(up.raised_apex_min_m, 1.0);  // and there were such swings
+  // The raised swings track relative to the trunk's planned motion: where a calf reached its
+  // speed limit, the paper's rows took the foot's acceleration from the trunk, and the feet let
+  // it fall (24 ticks below a third of its weight here with stepped_swings_trunk_relative off).
+  EXPECT_EQ(up.unloaded_ticks, 0);
   EXPECT_EQ(up.qp_fallback_ticks, 0);
   EXPECT_EQ(up.torque_saturated_ticks, 0);
   EXPECT_EQ(up.friction_violation_ticks, 0);

@@ -34,11 +34,29 @@ void updateSwingFootTask(const model::RobotDynamics& dyn, const model::VectorV& 
                          const Contacts& contacts,
                          const std::array<PointReference, control::kNumFeet>& refs,
                          const PointGains& gains, qp::Task& task);
+// The same, except that the swing feet marked trunk_relative track their references relative to
+// the trunk's planned motion: their rows have no base columns, and the base's acceleration is
+// taken as trunk_vdot_planned (v's base part: world linear, base-frame angular). Why: a raised
+// swing (stairs: 0.14 m in 0.2 s) runs the calves near their speed limit. Where the joint-limit
+// level's speed row stopped a calf, the full rows of (22) took the foot's missing acceleration
+// from the trunk, one level above its orientation and momentum: the trunk fell at g for a few
+// ticks, both stance feet dropped to their 5 N minimum, and the torques stepped by up to 1.7 of
+// a limit (stairs10_up_down, 45 % of its torque chatter). Relative to the trunk, a stopped calf
+// leaves the foot behind its reference instead, and the trunk follows its own levels.
+void updateSwingFootTask(const model::RobotDynamics& dyn, const model::VectorV& v,
+                         const Contacts& contacts,
+                         const std::array<PointReference, control::kNumFeet>& refs,
+                         const PointGains& gains,
+                         const std::array<bool, control::kNumFeet>& trunk_relative,
+                         const Eigen::Matrix<double, 6, 1>& trunk_vdot_planned, qp::Task& task);
 
 // Base orientation (23): the angular rows of the base pose (21), in v's base-frame coordinates.
 // Reference R_ref with world angular velocity and acceleration. 3 rows, rad/s^2.
 void updateBaseOrientationTask(const model::RobotDynamics& dyn, const model::VectorV& v,
                                const PoseReference& ref, const PoseGains& gains, qp::Task& task);
+// That task's command: the base's world angular acceleration (rad/s^2).
+Eigen::Vector3d baseOrientationCommand(const model::RobotDynamics& dyn, const model::VectorV& v,
+                                       const PoseReference& ref, const PoseGains& gains);
 
 // Centroidal momentum (24-26): [A_G, 0] y = hdot_cmd - Adot_G v with
 //   ldot_cmd = m (pdd_ref + D_l (pd_ref - pd) + K_l (p_ref - p)),  kdot_cmd = -D_k k_G
@@ -58,6 +76,9 @@ struct MomentumGains {
 void updateCentroidalMomentumTask(const model::RobotDynamics& dyn, const model::VectorV& v,
                                   const PointReference& com_ref, const MomentumGains& gains,
                                   qp::Task& task);
+// That task's linear command: the CoM's acceleration (m/s^2, world).
+Eigen::Vector3d comAccelerationCommand(const model::RobotDynamics& dyn,
+                                       const PointReference& com_ref, const MomentumGains& gains);
 
 // Joint PD as an acceleration task on a range of joints: qdd = Kp (q_ref - q) + Kd (qd_ref - qd).
 // `count` rows, rad/s^2.

@@ -213,6 +213,17 @@ struct TrotConfig : CoreConfig {
   double step_slope_min_rad = 0.45;
   double stepped_memory_s = 3.0;
   double stepped_swing_height_m = 0.14;
+  // A swing that starts on stepped ground tracks its reference relative to the trunk's planned
+  // motion until its scheduled touchdown (wbc/loco_tasks.h, updateSwingFootTask with
+  // trunk_relative). Its calf runs near its speed limit (a 0.14 m swing in 0.2 s, or a descent's
+  // 0.1 m aimed below the tread), and where the speed row stopped it the full rows of (22) threw
+  // the trunk: in stairs10_up_down 45 % of the torque chatter. Relative to the trunk, that run's
+  // chatter fell from 749 to 273 ticks, and 54 of 60 stairs variants (6 scenes x 5 starts
+  // x 2 speeds) passed against 50. A search for a late tread keeps the paper's rows: it must find
+  // the ground where it is (relative to the trunk, 4 of 10 six-step descents ran away). Flat and
+  // ramp swings keep them too: relative to the trunk, a 20 deg ramp's feet landed with the
+  // trunk's unplanned motion in their velocity and slid (slope20's slip 0.01 -> 0.04-0.19 m).
+  bool stepped_swings_trunk_relative = true;
   // Going down (the last tread step went down), the swings keep the flat height and aim this
   // much below the foot's last tread, so that a foot finds the next tread in its swing: searching
   // for it after the schedule's touchdown, the CoM ran on over the stance feet behind and the
@@ -377,6 +388,10 @@ class TrotStack final : public TaskStack {
     bool left_contact = false;  // the foot has been off the riser since the restart
   };
   std::array<RiserRetry, control::kNumFeet> retry_{};
+  // This foot's swing started on stepped ground: it tracks relative to the trunk's planned motion
+  // until its scheduled touchdown (set at the swing's start, so that a swing keeps one kind of
+  // rows from lift-off to its scheduled touchdown).
+  std::array<bool, control::kNumFeet> swing_trunk_relative_{};
   double stepped_s_ = 0.0;     // > 0: on stepped ground for this much longer (s)
   bool stepped_down_ = false;  // its last tread step went down
   // The swing phase the foot's reference runs on: the retry's, or the schedule's.
@@ -395,6 +410,11 @@ class TrotStack final : public TaskStack {
                             Contacts& contacts);
   // A swing extended past its scheduled touchdown: straight down from where it was to land.
   PointReference lateSwingReference(int foot) const;
+  // The base acceleration the trunk's own levels ask for (v's base part: world linear, base-frame
+  // angular): the CoM's momentum command and the orientation's, as the trunk-relative swings'
+  // feed-forward.
+  Eigen::Matrix<double, 6, 1> plannedTrunkAcceleration(const model::RobotDynamics& dyn,
+                                                       const model::VectorV& v) const;
   ArmTarget arm_;
   HeadingFrame heading_;
   Eigen::VectorXd arm_q_ref_, arm_qd_ref_;  // arm_'s, sized for updateJointPdTask
