@@ -357,7 +357,7 @@ void TrotStack::updateContacts(const model::RobotDynamics& dyn, const control::R
         (1.0 - gait_.foot(f).swing_phase) * gait_.schedule().swingDuration_s();
     hold = hold || (retry_left_s > 0.5 * dt && swing_left_s < 1.5 * dt);
   }
-  stepped_s_ = std::max(0.0, stepped_s_ - dt);
+  if (commanded) stepped_s_ = std::max(0.0, stepped_s_ - dt);  // TrotConfig::stepped_memory_s
   gait_.update(commanded || (before != plan::GaitMode::Standing && moving), hold);
   t_s_ += config_.control_dt_s;
 

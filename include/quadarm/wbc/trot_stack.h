@@ -199,7 +199,10 @@ struct TrotConfig : CoreConfig {
   double riser_rise_min_m = 0.02;
   // Stepped ground: after a riser hit, or a foot's step whose height change is at least
   // step_rise_min_m and steeper than step_slope_min_rad (no ramp the feet could climb at mu: a
-  // tread-to-tread step), for stepped_memory_s. There every swing rises stepped_swing_height_m
+  // tread-to-tread step), for stepped_memory_s of commanded motion: the memory does not run
+  // while the operator asks for none (standing or stepping in place on the stairs for 3 s let it
+  // lapse, and the next start swung the flat 0.08 m into the risers: a random operator that
+  // stopped mid-flight ran up at 0.85 m/s and fell). There every swing rises stepped_swing_height_m
   // (a 10 cm riser with room; on the flat, 0.14 m in a 0.2 s swing chattered), and each foot's
   // ground is level where it stands (a tread): a vertical friction cone, and landing at its
   // last foothold's height (the chord from one tread to the next tilted the cones 20 deg, and the
