@@ -241,6 +241,53 @@ TEST(TrotControllerTest, ARiserHitRestartsTheSwingOverTheRiserAndRaisesTheNextSw
   EXPECT_EQ(up.allocations, 0u);
 }
 
+TEST(TrotControllerTest, AStopOnTheStairsKeepsTheirSwingsRaisedForTheNextStart) {
+  // Up the first step as above, then no command for 4 s (longer than stepped_memory_s: the
+  // trot stops and stands), then on again: the first swings of the new start are still the
+  // stairs' 0.14 m ones, not the flat 0.08 m that met the risers.
+  sim::Simulation sim(kModels + "/scenes/stairs10.xml", sim::SimConfig{});
+  model::VectorQ q0 = robot().standPose();
+  q0[0] = 0.6;
+  sim.reset(q0, model::VectorV::Zero());
+  TrotConfig config;
+  ASSERT_LT(config.stepped_memory_s, 4.0);
+  TrotController controller(robot(), config);
+  controller.reset(sim.state());
+  control::JointCommand command;
+  control::OperatorCommand op;
+  op.mode = control::Mode::LocoManipulation;
+  const double restart_s = 6.5;
+  std::array<bool, control::kNumFeet> was_stance{true, true, true, true};
+  std::array<double, control::kNumFeet> liftoff_z{}, apex_z{};
+  double restart_apex_min_m = 1e9;  // over the swings that start after the restart
+  bool fell = false;
+  while (sim.time_s() < restart_s + 0.6 - 1e-9) {
+    const double t = sim.time_s();
+    op.base_velocity = Eigen::Vector3d(t < 2.5 || t >= restart_s ? 0.2 : 0.0, 0.0, 0.0);
+    controller.compute(sim.state(), op, command);
+    const control::TrackingDiagnostics& d = *controller.tracking();
+    for (int f = 0; f < control::kNumFeet; ++f) {
+      if (was_stance[f] && !d.stance[f]) {
+        liftoff_z[f] = d.foot_pos_m[f].z();
+        apex_z[f] = liftoff_z[f];
+      }
+      if (!d.stance[f]) apex_z[f] = std::max(apex_z[f], d.foot_ref_pos_m[f].z());
+      if (!was_stance[f] && d.stance[f] && t > restart_s && liftoff_z[f] > -1.0) {
+        restart_apex_min_m = std::min(restart_apex_min_m, apex_z[f] - liftoff_z[f]);
+      }
+      if (t <= restart_s) liftoff_z[f] = -2.0;  // only swings that lift off after the restart
+      was_stance[f] = d.stance[f];
+    }
+    if (!sim.stepControlPeriod(command)) {
+      fell = true;
+      break;
+    }
+  }
+  EXPECT_FALSE(fell);
+  EXPECT_GT(restart_apex_min_m, 0.135);
+  EXPECT_LT(restart_apex_min_m, 1.0);  // and there were such swings
+}
+
 TEST(TrotControllerTest, RefusesASwingCorrectionThatWouldEndPastTheHorizontalMove) {
   // A push correction begun at retarget_max_phase must have 0.1 of the swing left before the
   // horizontal move ends, or it would move the foot sideways in its last few ticks.
