@@ -4,9 +4,11 @@
 # controller block is the flat scenarios' own. The toes meet the risers (riser hits restart the
 # swings over them), and from the first one on the ground counts as stepped: higher swings,
 # level treads, swings aimed below the tread going down (docs/wbc.md, "Blind terrain",
-# "Stairs"). The slip and chatter bounds are regression guards at about 1.5-2 times today's
-# (0.045 m, 749 ticks: 4.4 % of the run), not claims of quality: feet that land on a tread's
-# edge slide off it, and the raised swings and the restarts step the torques.
+# "Stairs"); those swings track relative to the trunk's planned motion (docs/wbc.md, "Swings
+# relative to the trunk"). The slip and chatter bounds are regression guards at about 1.6-1.9
+# times today's (0.042 m, 273 ticks: 1.6 % of the run; before the trunk-relative swings 749),
+# not claims of quality: feet that land on a tread's edge slide off it, and the touchdowns on
+# the treads still step the torques.
 format_version: 1
 name: stairs10_up_down
 description: Blind trot up four 10 cm steps, across the landing and down four, hand held
@@ -26,4 +28,4 @@ expect:
   torque_saturated_ticks: {max: 0}
   nonfinite_state_ticks: {max: 0}
   stance_slip_max_m: {max: 0.08}
-  torque_chatter_ticks: {max: 1250}
+  torque_chatter_ticks: {max: 450}
