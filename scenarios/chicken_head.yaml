@@ -22,6 +22,7 @@ timeline:
   - {at_s: 21.0, for_s: 1.5, base_velocity: {vx_m_s: -0.1, yaw_rate_rad_s: -0.2}}
 expect:
   fell: false
+  leg_terrain_contact_ticks: {max: 0}
   ee_pos_dev_max_m: {max: 0.02}
   ee_pos_dev_rms_m: {max: 0.005}
   ee_pos_dev_ticks: {min: 2000}

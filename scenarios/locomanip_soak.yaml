@@ -29,6 +29,7 @@ timeline:
       mode_every_s: [3.0, 12.0]
 expect:
   fell: false
+  leg_terrain_contact_ticks: {max: 0}
   qp_fallback_ticks: {max: 0}
   nonfinite_state_ticks: {max: 0}
   torque_clipped_ticks: {max: 0}

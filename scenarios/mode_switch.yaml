@@ -34,6 +34,7 @@ timeline:
   - {at_s: 25.0, mode: manipulation}
 expect:
   fell: false
+  leg_terrain_contact_ticks: {max: 0}
   mode_switches: {min: 6}
   mode_events_refused: {max: 0}
   qp_fallback_ticks: {max: 0}

@@ -99,6 +99,7 @@ timeline:
   - {at_s: 21.75, for_s: 0.25, ee_twist: {linear_m_s: [0, 0.00246, 0.03132]}}
 expect:
   fell: false
+  leg_terrain_contact_ticks: {max: 0}
   progress_x_m: {min: 5.2}
   climb_z_m: {min: 0.35}
   stance_slip_max_m: {max: 0.02}

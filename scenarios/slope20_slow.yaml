@@ -16,6 +16,7 @@ timeline:
   - {at_s: 1.0, for_s: 60.0, base_velocity: {vx_m_s: 0.1}}
 expect:
   fell: false
+  leg_terrain_contact_ticks: {max: 0}
   progress_x_m: {min: 5.2}
   climb_z_m: {min: 0.35}
   stance_slip_max_m: {max: 0.02}

@@ -29,3 +29,5 @@ expect:
   nonfinite_state_ticks: {max: 0}
   stance_slip_max_m: {max: 0.08}
   torque_chatter_ticks: {max: 450}
+  # Shins on the treads' noses going down (1505 periods, docs/wbc.md "Stairs"): a guard, not a goal.
+  leg_terrain_contact_ticks: {max: 1800}

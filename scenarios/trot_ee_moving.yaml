@@ -95,6 +95,7 @@ timeline:
   - {at_s: 21.75, for_s: 0.25, ee_twist: {linear_m_s: [0, 0.00246, 0.03132]}}
 expect:
   fell: false
+  leg_terrain_contact_ticks: {max: 0}
   ee_pos_dev_max_m: {max: 0.02}
   ee_pos_dev_rms_m: {max: 0.005}
   ee_pos_dev_ticks: {min: 5000}

@@ -20,6 +20,7 @@ timeline:
   - {at_s: 43.0, for_s: 4.0, base_velocity: {vx_m_s: -0.2, vy_m_s: -0.2, yaw_rate_rad_s: -0.4}}
 expect:
   fell: false
+  leg_terrain_contact_ticks: {max: 0}
   qp_fallback_ticks: {max: 0}
   nonfinite_state_ticks: {max: 0}
   torque_clipped_ticks: {max: 0}

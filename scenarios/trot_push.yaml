@@ -16,6 +16,7 @@ timeline:
   - {at_s: 8.0, for_s: 0.1, push: {body: trunk, force_N: [-80, 0, 0]}}
 expect:
   fell: false
+  leg_terrain_contact_ticks: {max: 0}
   qp_fallback_ticks: {max: 0}
   nonfinite_state_ticks: {max: 0}
   torque_clipped_ticks: {max: 0}

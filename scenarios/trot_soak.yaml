@@ -26,6 +26,7 @@ timeline:
       push_every_s: [4.0, 10.0]
 expect:
   fell: false
+  leg_terrain_contact_ticks: {max: 0}
   qp_fallback_ticks: {max: 0}
   nonfinite_state_ticks: {max: 0}
   torque_clipped_ticks: {max: 0}

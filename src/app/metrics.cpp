@@ -76,6 +76,11 @@ const std::vector<MetricInfo>& metricCatalogue() {
        "control periods in which the arm touched the trunk or a leg"},
       {"self_collision_first", MetricType::Text,
        "the first such contact: which geoms, when (empty: none)"},
+      {"leg_terrain_contact_ticks", MetricType::Number,
+       "control periods in which a leg touched the terrain other than by its foot (a shin on a "
+       "tread's nose)"},
+      {"leg_terrain_contact_first", MetricType::Text,
+       "the first such contact: which geom, when, where (empty: none)"},
       {"joint_speed_over_limit_ticks", MetricType::Number,
        "ticks with a joint over 105 % of its speed limit (outside push windows)"},
       {"joint_speed_over_limit_push_ticks", MetricType::Number,

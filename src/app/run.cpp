@@ -257,6 +257,8 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
   m["torque_step_bound_ticks"] = cc.torque_step_bound_ticks;
   m["self_collision_ticks"] = sc.self_collision_ticks;
   m["self_collision_first"] = sc.self_collision_first;
+  m["leg_terrain_contact_ticks"] = sc.leg_terrain_contact_ticks;
+  m["leg_terrain_contact_first"] = sc.leg_terrain_contact_first;
   m["base_z_min_m"] = sc.base_z_min_m;
   m["base_drift_xy_m"] = drift_xy_m;
   m["base_tilt_max_rad"] = tilt_max_rad;

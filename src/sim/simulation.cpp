@@ -2,7 +2,9 @@
 
 #include "quadarm/model/robot_model.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
@@ -105,6 +107,29 @@ bool Simulation::selfCollisionNow() {
       counters_.self_collision_first = std::string("geom '") + (n1 ? n1 : "?") + "' touched '" +
                                        (n2 ? n2 : "?") + "' at t = " + std::to_string(data_->time) +
                                        " s";
+    }
+    return true;
+  }
+  return false;
+}
+
+bool Simulation::legTerrainContactNow() {
+  for (int i = 0; i < data_->ncon; ++i) {
+    const mjContact& c = data_->contact[i];
+    const bool terrain1 = model_->body_rootid[model_->geom_bodyid[c.geom1]] == 0;
+    const bool terrain2 = model_->body_rootid[model_->geom_bodyid[c.geom2]] == 0;
+    if (terrain1 == terrain2) continue;  // robot-robot or terrain-terrain
+    const int geom = terrain1 ? c.geom2 : c.geom1;
+    // The trunk's and the arm's contacts are falls (checkFall); the feet's are footholds.
+    if (guarded_body_[model_->geom_bodyid[geom]]) continue;
+    if (std::find(foot_geoms_.begin(), foot_geoms_.end(), geom) != foot_geoms_.end()) continue;
+    if (counters_.leg_terrain_contact_first.empty()) {
+      const char* name = mj_id2name(model_.get(), mjOBJ_GEOM, geom);
+      char where[96];
+      std::snprintf(where, sizeof where, " at t = %.3f s, at (%.3f, %.3f, %.3f) m", data_->time,
+                    c.pos[0], c.pos[1], c.pos[2]);
+      counters_.leg_terrain_contact_first =
+          std::string("geom '") + (name ? name : "?") + "' touched the terrain" + where;
     }
     return true;
   }
@@ -224,6 +249,7 @@ void Simulation::checkFall() {
 bool Simulation::stepControlPeriod(const control::JointCommand& command) {
   bool clipped = false;
   bool self_collision = false;
+  bool leg_contact = false;
   control::JointCommand::JointVector q, qd;
   for (int step = 0; step < steps_per_control_; ++step) {
     for (int j = 0; j < control::kNumJoints; ++j) {
@@ -244,10 +270,12 @@ bool Simulation::stepControlPeriod(const control::JointCommand& command) {
     mj_step(model_.get(), data_.get());
     checkFall();
     self_collision = self_collision || selfCollisionNow();
+    leg_contact = legTerrainContactNow() || leg_contact;
   }
   contact_sensor_->sample(*model_, *data_);
   ++counters_.control_ticks;
   if (self_collision) ++counters_.self_collision_ticks;
+  if (leg_contact) ++counters_.leg_terrain_contact_ticks;
   if (clipped) ++counters_.torque_clipped_ticks;
   return !counters_.fell;
 }

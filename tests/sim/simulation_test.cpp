@@ -38,6 +38,33 @@ TEST(SimulationTest, StandControllerStandsOnFlatGround) {
   EXPECT_LT(s.q.head<2>().norm(), 0.02);
   EXPECT_LT(s.v.norm(), 0.05);  // at rest
   EXPECT_EQ(sim.counters().torque_clipped_ticks, 0);
+  EXPECT_EQ(sim.counters().leg_terrain_contact_ticks, 0);  // four feet on the ground, only
+  EXPECT_EQ(sim.counters().leg_terrain_contact_first, "");
+}
+
+TEST(SimulationTest, CountsALegTouchingTheTerrainOtherThanByItsFoot) {
+  // Kneeling: thighs straight down, calves folded up against them, the trunk lowered until the
+  // knees (about 0.245 m below the trunk's origin) touch the floor. The feet are in the air, the
+  // trunk above the fall height.
+  model::VectorQ q = robot().standPose();
+  for (int leg = 0; leg < control::kNumFeet; ++leg) {
+    q[7 + 3 * leg + 1] = 0.0;   // thigh
+    q[7 + 3 * leg + 2] = -2.6;  // calf, near its -2.775 rad stop
+  }
+  Simulation sim(kModels + "/scenes/flat.xml", SimConfig{});
+  q[2] = 0.27;  // knees 2.5 cm above the floor
+  sim.reset(q, model::VectorV::Zero());
+  ASSERT_TRUE(sim.stepControlPeriod(zeroCommand())) << sim.counters().fall_reason;
+  EXPECT_EQ(sim.counters().leg_terrain_contact_ticks, 0);
+  q[2] = 0.24;  // knees 5 mm into it
+  sim.reset(q, model::VectorV::Zero());
+  ASSERT_TRUE(sim.stepControlPeriod(zeroCommand())) << sim.counters().fall_reason;
+  EXPECT_EQ(sim.counters().leg_terrain_contact_ticks, 1);
+  const std::string& first = sim.counters().leg_terrain_contact_first;
+  EXPECT_NE(first.find("touched the terrain at t = "), std::string::npos) << first;
+  EXPECT_TRUE(first.find("thigh") != std::string::npos || first.find("calf") != std::string::npos)
+      << first;
+  for (int f = 0; f < control::kNumFeet; ++f) EXPECT_FALSE(sim.footInContact(f)) << "foot " << f;
 }
 
 TEST(SimulationTest, RunsThePhysicsStepsOfOneControlPeriod) {

@@ -47,6 +47,10 @@ struct SimCounters {
   // simulated between the arm and the rest of the robot, docs/metrics.md).
   long self_collision_ticks = 0;
   std::string self_collision_first;  // the first such contact: which geoms, when
+  // Control periods in which a leg touched the terrain other than by its foot sphere: a shin on a
+  // tread's nose going down stairs, a thigh on a ramp's edge. Blind, the controller cannot see it.
+  long leg_terrain_contact_ticks = 0;
+  std::string leg_terrain_contact_first;  // the first such contact: which geom, when, where
 };
 
 class Simulation {
@@ -93,6 +97,7 @@ class Simulation {
   void applyPushes();
   void checkFall();
   bool selfCollisionNow();
+  bool legTerrainContactNow();
   void enableArmSelfCollision();
 
   model::MjModelPtr model_;
