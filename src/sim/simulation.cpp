@@ -270,7 +270,7 @@ bool Simulation::stepControlPeriod(const control::JointCommand& command) {
     mj_step(model_.get(), data_.get());
     checkFall();
     self_collision = self_collision || selfCollisionNow();
-    leg_contact = legTerrainContactNow() || leg_contact;
+    leg_contact = leg_contact || legTerrainContactNow();
   }
   contact_sensor_->sample(*model_, *data_);
   ++counters_.control_ticks;

@@ -44,26 +44,26 @@ TEST(SimulationTest, StandControllerStandsOnFlatGround) {
 
 TEST(SimulationTest, CountsALegTouchingTheTerrainOtherThanByItsFoot) {
   // Kneeling: thighs straight down, calves folded up against them, the trunk lowered until the
-  // knees (about 0.245 m below the trunk's origin) touch the floor. The feet are in the air, the
-  // trunk above the fall height.
+  // calves' caps at the knees (the lowest points, about 0.249 m below the trunk's origin; the
+  // thighs end 0.235 m below it) touch the floor. The feet are in the air, the trunk above the
+  // fall height.
   model::VectorQ q = robot().standPose();
   for (int leg = 0; leg < control::kNumFeet; ++leg) {
     q[7 + 3 * leg + 1] = 0.0;   // thigh
     q[7 + 3 * leg + 2] = -2.6;  // calf, near its -2.775 rad stop
   }
   Simulation sim(kModels + "/scenes/flat.xml", SimConfig{});
-  q[2] = 0.27;  // knees 2.5 cm above the floor
+  q[2] = 0.27;  // the calves' caps about 2 cm above the floor
   sim.reset(q, model::VectorV::Zero());
   ASSERT_TRUE(sim.stepControlPeriod(zeroCommand())) << sim.counters().fall_reason;
   EXPECT_EQ(sim.counters().leg_terrain_contact_ticks, 0);
-  q[2] = 0.24;  // knees 5 mm into it
+  q[2] = 0.24;  // about 9 mm into it, the thighs still clear
   sim.reset(q, model::VectorV::Zero());
   ASSERT_TRUE(sim.stepControlPeriod(zeroCommand())) << sim.counters().fall_reason;
   EXPECT_EQ(sim.counters().leg_terrain_contact_ticks, 1);
   const std::string& first = sim.counters().leg_terrain_contact_first;
   EXPECT_NE(first.find("touched the terrain at t = "), std::string::npos) << first;
-  EXPECT_TRUE(first.find("thigh") != std::string::npos || first.find("calf") != std::string::npos)
-      << first;
+  EXPECT_NE(first.find("_calf_geom' touched the terrain"), std::string::npos) << first;
   for (int f = 0; f < control::kNumFeet; ++f) EXPECT_FALSE(sim.footInContact(f)) << "foot " << f;
 }
 

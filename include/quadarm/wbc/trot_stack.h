@@ -159,8 +159,8 @@ struct TrotConfig : CoreConfig {
   // straight down from the swing's planned landing (not from the foot, which may lag it),
   // accelerating at late_touchdown_acc_m_s2 up to late_touchdown_speed_m_s, for at most
   // late_touchdown_depth_m; then it is a stance foot whatever the sensor says. Starting from a
-  // foot held 3 cm up by its calf on a tread's nose instead: 29 of 30 stairs variants pass (30
-  // of 30), with a fifth fewer 300 N catches (docs/wbc.md, "The way down, measured").
+  // foot held 3 cm up by its calf on a tread's nose instead: 29 of 30 stairs variants passed
+  // (today 30 of 30), with a fifth fewer 300 N catches (docs/wbc.md, "The way down, measured").
   // A landed foot, for the late test, reads more than late_touchdown_force_N: less than the
   // switch's threshold, because a foot that lands on time is loaded slowly by its ramp; a
   // false reading there only keeps the schedule. The early test uses the switch: in a swing,
