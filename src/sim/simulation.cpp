@@ -84,8 +84,8 @@ void Simulation::enableArmSelfCollision() {
   // arm collides with the rest of the robot but not with itself, and legs not with each other.
   // MuJoCo still skips a body and its parent (the arm's base on the trunk).
   for (int g = 0; g < model_->ngeom; ++g) {
+    if (isTerrainGeom(g)) continue;
     const int body = model_->geom_bodyid[g];
-    if (model_->body_rootid[body] == 0) continue;  // terrain
     if (arm_body_[body]) {
       model_->geom_contype[g] |= 2;
     } else {
@@ -97,10 +97,9 @@ void Simulation::enableArmSelfCollision() {
 bool Simulation::selfCollisionNow() {
   for (int i = 0; i < data_->ncon; ++i) {
     const mjContact& c = data_->contact[i];
-    const int b1 = model_->geom_bodyid[c.geom1];
-    const int b2 = model_->geom_bodyid[c.geom2];
-    if (model_->body_rootid[b1] == 0 || model_->body_rootid[b2] == 0) continue;
-    if (arm_body_[b1] == arm_body_[b2]) continue;
+    if (isTerrainGeom(c.geom1) || isTerrainGeom(c.geom2)) continue;
+    if (arm_body_[model_->geom_bodyid[c.geom1]] == arm_body_[model_->geom_bodyid[c.geom2]])
+      continue;
     if (counters_.self_collision_first.empty()) {
       const char* n1 = mj_id2name(model_.get(), mjOBJ_GEOM, c.geom1);
       const char* n2 = mj_id2name(model_.get(), mjOBJ_GEOM, c.geom2);
@@ -113,15 +112,22 @@ bool Simulation::selfCollisionNow() {
   return false;
 }
 
+bool Simulation::isTerrainGeom(int geom) const {
+  return model_->body_rootid[model_->geom_bodyid[geom]] == 0;
+}
+
+int Simulation::robotGeomOnTerrain(const mjContact& contact) const {
+  const bool terrain1 = isTerrainGeom(contact.geom1);
+  if (terrain1 == isTerrainGeom(contact.geom2)) return -1;  // robot-robot or terrain-terrain
+  return terrain1 ? contact.geom2 : contact.geom1;
+}
+
 bool Simulation::legTerrainContactNow() {
   for (int i = 0; i < data_->ncon; ++i) {
     const mjContact& c = data_->contact[i];
-    const bool terrain1 = model_->body_rootid[model_->geom_bodyid[c.geom1]] == 0;
-    const bool terrain2 = model_->body_rootid[model_->geom_bodyid[c.geom2]] == 0;
-    if (terrain1 == terrain2) continue;  // robot-robot or terrain-terrain
-    const int geom = terrain1 ? c.geom2 : c.geom1;
+    const int geom = robotGeomOnTerrain(c);
     // The trunk's and the arm's contacts are falls (checkFall); the feet's are footholds.
-    if (guarded_body_[model_->geom_bodyid[geom]]) continue;
+    if (geom < 0 || guarded_body_[model_->geom_bodyid[geom]]) continue;
     if (std::find(foot_geoms_.begin(), foot_geoms_.end(), geom) != foot_geoms_.end()) continue;
     if (counters_.leg_terrain_contact_first.empty()) {
       const char* name = mj_id2name(model_.get(), mjOBJ_GEOM, geom);
@@ -171,7 +177,7 @@ Eigen::Vector2d Simulation::footSlideVelocity(int foot) const {
 double Simulation::terrainFrictionMin() const {
   double mu = std::numeric_limits<double>::infinity();
   for (int g = 0; g < model_->ngeom; ++g) {
-    if (model_->body_rootid[model_->geom_bodyid[g]] != 0) continue;
+    if (!isTerrainGeom(g)) continue;
     if (model_->geom_contype[g] == 0 && model_->geom_conaffinity[g] == 0) continue;  // visual
     mu = std::min(mu, model_->geom_friction[3 * g]);
   }
@@ -225,12 +231,8 @@ double Simulation::terrainHeightBelow(const Eigen::Vector3d& point) const {
 void Simulation::checkFall() {
   for (int i = 0; i < data_->ncon && !counters_.fell; ++i) {
     const mjContact& c = data_->contact[i];
-    const int b1 = model_->geom_bodyid[c.geom1];
-    const int b2 = model_->geom_bodyid[c.geom2];
-    const bool terrain1 = model_->body_rootid[b1] == 0;
-    const bool terrain2 = model_->body_rootid[b2] == 0;
-    const int robot_geom = terrain1 ? c.geom2 : c.geom1;
-    if ((terrain1 || terrain2) && guarded_body_[model_->geom_bodyid[robot_geom]]) {
+    const int robot_geom = robotGeomOnTerrain(c);
+    if (robot_geom >= 0 && guarded_body_[model_->geom_bodyid[robot_geom]]) {
       counters_.fell = true;
       const char* name = mj_id2name(model_.get(), mjOBJ_GEOM, robot_geom);
       counters_.fall_reason = std::string("geom '") + (name ? name : "?") + "' touched the terrain";

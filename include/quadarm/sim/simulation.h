@@ -98,6 +98,10 @@ class Simulation {
   void checkFall();
   bool selfCollisionNow();
   bool legTerrainContactNow();
+  // The terrain is every geom on the world body (the scenes' static geoms).
+  bool isTerrainGeom(int geom) const;
+  // The robot's geom in a contact between the robot and the terrain; -1 for any other contact.
+  int robotGeomOnTerrain(const mjContact& contact) const;
   void enableArmSelfCollision();
 
   model::MjModelPtr model_;
