@@ -23,6 +23,7 @@ timeline:
 expect:
   fell: false
   leg_terrain_contact_ticks: {max: 0}
+  planned_fall_ticks: {max: 0}
   ee_pos_dev_max_m: {max: 0.02}
   ee_pos_dev_rms_m: {max: 0.005}
   ee_pos_dev_ticks: {min: 2000}

@@ -35,6 +35,7 @@ timeline:
 expect:
   fell: false
   leg_terrain_contact_ticks: {max: 0}
+  planned_fall_ticks: {max: 0}
   mode_switches: {min: 6}
   mode_events_refused: {max: 0}
   qp_fallback_ticks: {max: 0}

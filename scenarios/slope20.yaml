@@ -100,6 +100,8 @@ timeline:
 expect:
   fell: false
   leg_terrain_contact_ticks: {max: 0}
+  # The support the controller planned away (81 ticks, docs/wbc.md "Blind terrain"): a guard.
+  planned_fall_ticks: {max: 120}
   progress_x_m: {min: 5.2}
   climb_z_m: {min: 0.35}
   stance_slip_max_m: {max: 0.02}

@@ -17,6 +17,7 @@ timeline:
 expect:
   fell: false
   leg_terrain_contact_ticks: {max: 0}
+  planned_fall_ticks: {max: 0}
   progress_x_m: {min: 5.2}
   climb_z_m: {min: 0.35}
   stance_slip_max_m: {max: 0.02}

@@ -21,6 +21,7 @@ timeline:
 expect:
   fell: false
   leg_terrain_contact_ticks: {max: 0}
+  planned_fall_ticks: {max: 0}
   qp_fallback_ticks: {max: 0}
   nonfinite_state_ticks: {max: 0}
   torque_clipped_ticks: {max: 0}

@@ -27,6 +27,8 @@ timeline:
 expect:
   fell: false
   leg_terrain_contact_ticks: {max: 0}
+  # Planned falls (31 ticks in 600 s, docs/metrics.md): a guard.
+  planned_fall_ticks: {max: 50}
   qp_fallback_ticks: {max: 0}
   nonfinite_state_ticks: {max: 0}
   torque_clipped_ticks: {max: 0}

@@ -55,8 +55,9 @@ bool followsHandTarget(const char* arm_target) {
   return code == 1 || code == 2;
 }
 
-LocoMetricsSettings locoMetricsSettings(const plan::GaitParams& gait) {
+LocoMetricsSettings locoMetricsSettings(const plan::GaitParams& gait, double robot_weight_N) {
   LocoMetricsSettings s;
+  s.robot_weight_N = robot_weight_N;
   s.gait_period_s = gait.period_s;
   s.swing_s = gait.period_s * (1.0 - gait.duty_factor);
   s.touchdown_tolerance_s = gait.contact_ramp_ticks * gait.control_period_s;
@@ -90,6 +91,7 @@ LocoTickInput locoTickInput(const sim::Simulation& sim, const control::RobotStat
     in.ee_target_m = tracking->ee_ref_pos_m;
     in.ee_sim_m = hand.position();
     in.ground_normal_est = tracking->ground_normal;
+    for (const Eigen::Vector3d& force : tracking->foot_force_N) in.planned_fz_sum_N += force.z();
   }
   for (int f = 0; f < kNumFeet; ++f) {
     in.foot_contact[f] = sim.footInContact(f);
@@ -106,6 +108,8 @@ LocoMetrics::LocoMetrics(double control_period_s, const LocoMetricsSettings& set
   requirePositive("gait_period_s", settings.gait_period_s, false);
   requirePositive("swing_s", settings.swing_s, false);
   requirePositive("touchdown_tolerance_s", settings.touchdown_tolerance_s, true);
+  requirePositive("robot_weight_N", settings.robot_weight_N, false);
+  requirePositive("planned_fall_support_fraction", settings.planned_fall_support_fraction, false);
   window_ticks_ = std::max(1, ticksIn(settings.gait_period_s, dt_s_));
   settle_ticks_ = ticksIn(settings.settle_s, dt_s_);
   match_window_s_ = 0.5 * settings.swing_s;
@@ -127,6 +131,10 @@ const LocoTick& LocoMetrics::update(const LocoTickInput& in) {
     extended_swings_ += event == 2;
     riser_hits_ += event == 4;
   }
+  // Support the controller itself planned away: what falls the trunk by plan, before any catch.
+  if (in.loco &&
+      in.planned_fz_sum_N < settings_.planned_fall_support_fraction * settings_.robot_weight_N)
+    ++planned_fall_ticks_;
   // The ground normal's estimate against the physics, under each stance foot on the ground.
   for (int f = 0; f < kNumFeet; ++f) {
     const Eigen::Vector3d& n = in.ground_normal[f];
@@ -258,6 +266,7 @@ void LocoMetrics::write(Metrics& m) const {
   m["sensed_early_touchdowns"] = sensed_early_touchdowns_;
   m["extended_swings"] = extended_swings_;
   m["riser_hits"] = riser_hits_;
+  m["planned_fall_ticks"] = planned_fall_ticks_;
   if (steady_ticks_ > 0) {
     m["vel_track_err_mean_m_s"] = vel_err_sum_ / steady_ticks_;
     m["vel_track_err_max_m_s"] = vel_err_max_;

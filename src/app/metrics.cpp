@@ -144,6 +144,8 @@ const std::vector<MetricInfo>& metricCatalogue() {
        "swings extended down past their scheduled touchdown (no contact sensed there)"},
       {"riser_hits", MetricType::Number,
        "restarts of a swing over a riser (a contact sensed in the swing's first half)"},
+      {"planned_fall_ticks", MetricType::Number,
+       "trotting-stack ticks whose planned normal forces summed under 0.3 of the weight"},
       {"ee_pos_dev_max_m", MetricType::Number,
        "largest distance of the simulated hand from its world target while walking (m)"},
       {"ee_pos_dev_rms_m", MetricType::Number,

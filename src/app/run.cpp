@@ -118,6 +118,9 @@ void checkScenario(const Scenario& scenario) {
   controller->reset(sim.state());
 }
 
+// The planned-fall metric's weight: the scenes are on Earth (MuJoCo's default gravity).
+constexpr double kStandardGravity_m_s2 = 9.81;
+
 RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
   const double duration_s = options.duration_s.value_or(scenario.duration_s);
   // The CLI checks --duration with the text as given; this guards every other caller, since the
@@ -165,7 +168,8 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
   }
   LimitMetrics limit_metrics(robot, push_starts_s);
   LocoMetrics loco_metrics(sim.controlPeriod_s(),
-                           locoMetricsSettings(scenario.controller.trot.gait));
+                           locoMetricsSettings(scenario.controller.trot.gait,
+                                               robot.totalMass_kg() * kStandardGravity_m_s2));
   SimHand hand(sim);  // the chicken-head metrics' hand: the simulation's, not the controller's
   std::unique_ptr<TrackingMetrics> tracking_metrics;
   const Clock::time_point start = Clock::now();

@@ -15,6 +15,7 @@
 #include "quadarm/app/loco_metrics.h"
 #include "quadarm/app/run.h"
 #include "quadarm/model/robot_model.h"
+#include "quadarm/wbc/trot_controller.h"
 
 namespace quadarm::app {
 namespace {
@@ -312,6 +313,25 @@ TEST(LocoMetricsTest, ProgressClimbAndTouchdownEventsOfACourse) {
   EXPECT_EQ(m["riser_hits"].get<long>(), 2);
 }
 
+TEST(LocoMetricsTest, CountsTheTicksWhosePlannedSupportIsUnderAFractionOfTheWeight) {
+  // A 300 N robot: 0.3 of its weight is 90 N. Planned sums of 150, 89 (twice) and 0 N on loco
+  // ticks, and 0 N on a tick of a stack that does not trot (manipulation reports no loco): only
+  // the three loco ticks under 90 N count, and the boundary itself does not.
+  LocoMetricsSettings s = settings();
+  s.robot_weight_N = 300.0;
+  LocoMetrics metrics(kDt_s, s);
+  const double sums_N[] = {150.0, 89.0, 90.0, 89.0, 0.0, 0.0};
+  for (long k = 0; k < 6; ++k) {
+    LocoTickInput in = trottingTick(k);
+    in.planned_fz_sum_N = sums_N[k];
+    in.loco = k != 5;
+    metrics.update(in);
+  }
+  Metrics m;
+  metrics.write(m);
+  EXPECT_EQ(m["planned_fall_ticks"].get<long>(), 3);
+}
+
 TEST(LocoMetricsTest, TheNormalErrorIsTheLargestAngleUnderAStanceFootOnTheGround) {
   // FL's estimate is 0.3 rad off a 20 deg ramp's normal while it stands on it; FR's is 0.5 off
   // but FR is in its swing, HL's 0.6 off but HL is off the ground: only FL's counts.
@@ -345,13 +365,52 @@ TEST(LocoMetricsTest, EveryKeyWrittenIsInTheCatalogue) {
   }
   Metrics m;
   metrics.write(m);
-  EXPECT_EQ(m.size(), 22u);
+  EXPECT_EQ(m.size(), 23u);
   for (const auto& [key, value] : m.items()) {
     const MetricInfo* info = findMetric(key);
     ASSERT_NE(info, nullptr) << key;
     EXPECT_EQ(info->type, MetricType::Number) << key;
     EXPECT_TRUE(value.is_number()) << key;
   }
+}
+
+TEST(LocoMetricsTest, TheTrotsOwnPlanForATrunkFlyingUpCountsAsAPlannedFall) {
+  // The trot's controller, standing on flat ground. At rest it plans the weight onto the feet, and
+  // nothing counts. With the trunk rising at 1.5 m/s, its safe set's height band (0.47 m, 0.1 s
+  // look-ahead) asks for more than g downward, so the plan takes the support away: that counts.
+  const std::string models = QUADARM_MODELS_DIR;
+  const model::RobotModel robot(models + "/quadarm.xml");
+  sim::Simulation sim(models + "/scenes/flat.xml", sim::SimConfig{});
+  wbc::TrotController controller(robot, wbc::TrotConfig{});
+  SimHand hand(sim);
+  control::OperatorCommand op;
+  op.mode = control::Mode::LocoManipulation;
+  control::JointCommand command;
+  LocoMetricsSettings s = settings();
+  s.robot_weight_N = robot.totalMass_kg() * 9.81;
+  struct Planned {
+    double fz_sum_N;
+    long fall_ticks;
+  };
+  const auto planAt = [&](double base_vz_m_s) {
+    model::VectorV v = model::VectorV::Zero();
+    v[2] = base_vz_m_s;
+    sim.reset(robot.standPose(), v);
+    controller.reset(sim.state());
+    controller.compute(sim.state(), op, command);
+    LocoMetrics metrics(kDt_s, s);
+    const LocoTickInput in = locoTickInput(sim, sim.state(), op, controller.tracking(), hand);
+    metrics.update(in);
+    Metrics m;
+    metrics.write(m);
+    return Planned{in.planned_fz_sum_N, m["planned_fall_ticks"].get<long>()};
+  };
+  const Planned at_rest = planAt(0.0);
+  EXPECT_GT(at_rest.fz_sum_N, 0.9 * s.robot_weight_N);
+  EXPECT_EQ(at_rest.fall_ticks, 0);
+  const Planned flying_up = planAt(1.5);
+  EXPECT_LT(flying_up.fz_sum_N, 0.3 * s.robot_weight_N);
+  EXPECT_EQ(flying_up.fall_ticks, 1);
 }
 
 TEST(LocoMetricsTest, ReadsTheBaseInTheWorldFrameAsMujocoDoes) {
@@ -374,6 +433,8 @@ TEST(LocoMetricsTest, ReadsTheBaseInTheWorldFrameAsMujocoDoes) {
   tracking.scheduled_touchdown[2] = true;
   tracking.arm_target = "world";
   tracking.ee_ref_pos_m = {0.4, -0.3, 0.6};
+  tracking.foot_force_N = {Eigen::Vector3d(5.0, 1.0, 100.0), Eigen::Vector3d(-3.0, 0.0, 40.0),
+                           Eigen::Vector3d(0.0, 2.0, 7.5), Eigen::Vector3d(1.0, 1.0, -0.5)};
   control::OperatorCommand op;
   op.base_velocity = {0.3, 0.1, -0.2};
   SimHand hand(sim);
@@ -396,6 +457,7 @@ TEST(LocoMetricsTest, ReadsTheBaseInTheWorldFrameAsMujocoDoes) {
   EXPECT_FALSE(in.standing);
   EXPECT_TRUE(in.hand_target);
   EXPECT_EQ(in.ee_target_m, tracking.ee_ref_pos_m);
+  EXPECT_DOUBLE_EQ(in.planned_fz_sum_N, 100.0 + 40.0 + 7.5 - 0.5);  // the z components only
   // reset() ran mj_forward at q: the simulation's own site is at this state.
   const int ee = mj_name2id(&sim.mjmodel(), mjOBJ_SITE, "ee");
   EXPECT_EQ(in.ee_sim_m, Eigen::Vector3d(sim.mjdata().site_xpos + 3 * ee));
@@ -410,6 +472,7 @@ TEST(LocoMetricsTest, ReadsTheBaseInTheWorldFrameAsMujocoDoes) {
   EXPECT_FALSE(without.loco);
   EXPECT_FALSE(without.trotting);
   EXPECT_FALSE(without.hand_target);
+  EXPECT_EQ(without.planned_fz_sum_N, 0.0);
 }
 
 // After physics steps the simulation's mjData holds the kinematics of the last step's start;
@@ -540,13 +603,16 @@ TEST(LocoMetricsTest, AHandDriftingAwayFailsTheChickenHeadExpectations) {
 
 TEST(LocoMetricsTest, SettingsFollowTheGait) {
   const LocoMetricsSettings defaults;
-  const LocoMetricsSettings from_default_gait = locoMetricsSettings(plan::GaitParams{});
+  const LocoMetricsSettings from_default_gait =
+      locoMetricsSettings(plan::GaitParams{}, defaults.robot_weight_N);
   EXPECT_DOUBLE_EQ(from_default_gait.gait_period_s, defaults.gait_period_s);
   EXPECT_DOUBLE_EQ(from_default_gait.swing_s, defaults.swing_s);
   EXPECT_DOUBLE_EQ(from_default_gait.touchdown_tolerance_s, defaults.touchdown_tolerance_s);
   EXPECT_DOUBLE_EQ(from_default_gait.settle_s, defaults.settle_s);
   // A 0.5 s trot with duty 0.6 and 20-tick ramps at 500 Hz: 0.2 s swings, 40 ms of ramp.
-  const LocoMetricsSettings s = locoMetricsSettings({0.5, 0.6, {0.0, 0.5, 0.5, 0.0}, 0.002, 20});
+  const LocoMetricsSettings s =
+      locoMetricsSettings({0.5, 0.6, {0.0, 0.5, 0.5, 0.0}, 0.002, 20}, 300.0);
+  EXPECT_DOUBLE_EQ(s.robot_weight_N, 300.0);
   EXPECT_DOUBLE_EQ(s.gait_period_s, 0.5);
   EXPECT_NEAR(s.swing_s, 0.2, 1e-15);
   EXPECT_NEAR(s.touchdown_tolerance_s, 0.04, 1e-15);
@@ -555,6 +621,9 @@ TEST(LocoMetricsTest, SettingsFollowTheGait) {
 TEST(LocoMetricsTest, RefusesBadSettings) {
   LocoMetricsSettings s = settings();
   s.gait_period_s = 0.0;
+  EXPECT_THROW(LocoMetrics(kDt_s, s), std::invalid_argument);
+  s = settings();
+  s.robot_weight_N = 0.0;
   EXPECT_THROW(LocoMetrics(kDt_s, s), std::invalid_argument);
   EXPECT_THROW(LocoMetrics(std::nan(""), settings()), std::invalid_argument);
 }

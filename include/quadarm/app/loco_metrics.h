@@ -45,6 +45,11 @@ struct LocoMetricsSettings {
   // A touchdown this much before (after) its scheduled time counts as early (late): the gait's
   // contact-force ramp, over which the controller expects the contact to come in.
   double touchdown_tolerance_s = 0.02;
+  // The controller model's weight (N): planned_fall_ticks counts the ticks whose planned normal
+  // forces sum to less than planned_fall_support_fraction of it. The default is ROBOT.md's 30 kg;
+  // a run passes its robot's.
+  double robot_weight_N = 30.0 * 9.81;
+  double planned_fall_support_fraction = 0.3;
 };
 
 // What the arm follows in a trotting stack (TrackingDiagnostics::arm_target) as a number, for the
@@ -54,8 +59,8 @@ int armTargetCode(const char* arm_target);
 bool followsHandTarget(const char* arm_target);
 
 // The settings for a trot on `gait`: its period, its swing (period x (1 - duty factor)) and its
-// contact ramp (ticks x control period), with the default settle_s.
-LocoMetricsSettings locoMetricsSettings(const plan::GaitParams& gait);
+// contact ramp (ticks x control period), with the default settle_s, for a robot of that weight.
+LocoMetricsSettings locoMetricsSettings(const plan::GaitParams& gait, double robot_weight_N);
 
 // One control tick as the metrics see it, world frame unless said otherwise.
 struct LocoTickInput {
@@ -78,6 +83,9 @@ struct LocoTickInput {
   // estimate of it (TrackingDiagnostics::ground_normal; zero when it has none).
   std::array<Eigen::Vector3d, control::kNumFeet> ground_normal{};
   std::array<Eigen::Vector3d, control::kNumFeet> ground_normal_est{};
+  // The world z components of the controller's planned contact forces, summed over the feet
+  // (TrackingDiagnostics::foot_force_N; N, loco only).
+  double planned_fz_sum_N = 0.0;
   bool standing = false;     // its gait was "Standing" (loco only)
   bool hand_target = false;  // the arm followed a hand target, "world" or "heading" (loco only)
   Eigen::Vector3d ee_target_m = Eigen::Vector3d::Zero();  // the tracking's ee_ref_pos_m
@@ -157,6 +165,7 @@ class LocoMetrics {
   double progress_x_m_ = 0.0, climb_z_m_ = 0.0;
   double normal_err_max_rad_ = 0.0;
   long sensed_early_touchdowns_ = 0, extended_swings_ = 0, riser_hits_ = 0;
+  long planned_fall_ticks_ = 0;
 
   std::vector<Eigen::Vector3d> window_;  // heading-frame [vx, vy, yaw rate], a ring
   int window_next_ = 0;
