@@ -105,6 +105,12 @@ std::unique_ptr<sim::Simulation> makeSimulation(const Scenario& scenario) {
   }
 }
 
+// The controller model's weight: its mass under its own MJCF gravity (the planned-fall metric).
+double robotWeight_N(const model::RobotModel& robot) {
+  const mjtNum* g = robot.mj().opt.gravity;
+  return robot.totalMass_kg() * std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+}
+
 }  // namespace
 
 void checkScenario(const Scenario& scenario) {
@@ -117,9 +123,6 @@ void checkScenario(const Scenario& scenario) {
   sim.reset(initialPose(scenario, robot), model::VectorV::Zero());
   controller->reset(sim.state());
 }
-
-// The planned-fall metric's weight: the scenes are on Earth (MuJoCo's default gravity).
-constexpr double kStandardGravity_m_s2 = 9.81;
 
 RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
   const double duration_s = options.duration_s.value_or(scenario.duration_s);
@@ -167,9 +170,8 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
     if (e.kind == TimelineEvent::Kind::Push) push_starts_s.push_back(e.push.start_s);
   }
   LimitMetrics limit_metrics(robot, push_starts_s);
-  LocoMetrics loco_metrics(sim.controlPeriod_s(),
-                           locoMetricsSettings(scenario.controller.trot.gait,
-                                               robot.totalMass_kg() * kStandardGravity_m_s2));
+  LocoMetrics loco_metrics(sim.controlPeriod_s(), locoMetricsSettings(scenario.controller.trot.gait,
+                                                                      robotWeight_N(robot)));
   SimHand hand(sim);  // the chicken-head metrics' hand: the simulation's, not the controller's
   std::unique_ptr<TrackingMetrics> tracking_metrics;
   const Clock::time_point start = Clock::now();
