@@ -30,7 +30,8 @@ timeline:
 expect:
   fell: false
   leg_terrain_contact_ticks: {max: 0}
-  # Planned falls (11 ticks in 600 s, docs/metrics.md): a guard.
+  # Planned falls: none in 600 s at this seed (11 before the swings down peaked early), 0-8 in
+  # 120 s at seeds 41-44 (docs/metrics.md): a guard.
   planned_fall_ticks: {max: 20}
   qp_fallback_ticks: {max: 0}
   nonfinite_state_ticks: {max: 0}

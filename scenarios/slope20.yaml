@@ -100,8 +100,9 @@ timeline:
 expect:
   fell: false
   leg_terrain_contact_ticks: {max: 0}
-  # The support the controller planned away (81 ticks, docs/wbc.md "Blind terrain"): a guard.
-  planned_fall_ticks: {max: 120}
+  # The support the controller planned away: 11 ticks (81 before the swings down the ramp peaked
+  # early, docs/wbc.md "Blind terrain"). A guard that the mid-swing apex fails.
+  planned_fall_ticks: {max: 25}
   progress_x_m: {min: 5.2}
   climb_z_m: {min: 0.35}
   stance_slip_max_m: {max: 0.02}

@@ -31,5 +31,5 @@ expect:
   torque_chatter_ticks: {max: 450}
   # Shins on the treads' noses going down (1505 periods, docs/wbc.md "Stairs"): a guard, not a goal.
   leg_terrain_contact_ticks: {max: 1800}
-  # Planned falls going down (133 ticks, docs/wbc.md "Stairs"): a guard, not a goal.
+  # Planned falls going down (121 ticks, docs/wbc.md "Stairs"): a guard, not a goal.
   planned_fall_ticks: {max: 200}

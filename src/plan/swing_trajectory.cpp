@@ -39,7 +39,8 @@ bool SwingTrajectory::start(const Eigen::Vector3d& liftoff_m, const Eigen::Vecto
               : shape.retreat_phase == 0.0;
   if (!liftoff_m.allFinite() || !foothold_m.allFinite() || !std::isfinite(duration_s) ||
       duration_s <= 0.0 || !std::isfinite(shape.swing_height_m) || shape.swing_height_m < 0.0 ||
-      !shape.retreat_m.allFinite() || !phase_ok) {
+      !shape.retreat_m.allFinite() || !phase_ok ||
+      !(shape.apex_phase_min > 0.0 && shape.apex_phase_min <= 0.5)) {
     return false;
   }
   liftoff_ = liftoff_m;
@@ -49,6 +50,13 @@ bool SwingTrajectory::start(const Eigen::Vector3d& liftoff_m, const Eigen::Vecto
   duration_s_ = duration_s;
   apex_z_ = std::max(liftoff_m.z(), foothold_m.z()) + shape.swing_height_m;
   end_z_ = foothold_m.z() - params_.touchdown_depth_m;
+  // Equal peak vertical speeds on the rise and the descent (header comment), never past
+  // mid-swing: a later apex would lift a foot stepping up more slowly toward the riser's edge.
+  const double rise_m = apex_z_ - liftoff_m.z();
+  const double descent_m = apex_z_ - end_z_;
+  apex_phase_ = rise_m + descent_m > 0.0
+                    ? std::clamp(rise_m / (rise_m + descent_m), shape.apex_phase_min, 0.5)
+                    : 0.5;
   return true;
 }
 
@@ -69,12 +77,14 @@ SwingSample SwingTrajectory::sample(double phi) const {
   out.vel_m_s.head<2>() = delta * (h.ds / Th);
   out.acc_m_s2.head<2>() = delta * (h.dds / (Th * Th));
 
-  // Each half runs the blend over u = 2 phi (rise) or 2 phi - 1 (descent): du/dt = 2 / T.
-  const bool rising = phi < 0.5;
+  // The rise runs the blend over u = phi / a, the descent over u = (phi - a) / (1 - a):
+  // du/dt = 1 / (a T) and 1 / ((1 - a) T).
+  const double a = apex_phase_;
+  const bool rising = phi < a;
   const double z0 = rising ? liftoff_.z() : apex_z_;
   const double z1 = rising ? apex_z_ : end_z_;
-  const Blend v = quinticBlend(rising ? 2.0 * phi : 2.0 * phi - 1.0);
-  const double rate = 2.0 / T;
+  const Blend v = quinticBlend(rising ? phi / a : (phi - a) / (1.0 - a));
+  const double rate = rising ? 1.0 / (a * T) : 1.0 / ((1.0 - a) * T);
   out.pos_m.z() = z0 + (z1 - z0) * v.s;
   out.vel_m_s.z() = (z1 - z0) * v.ds * rate;
   out.acc_m_s2.z() = (z1 - z0) * v.dds * rate * rate;

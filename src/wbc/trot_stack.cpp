@@ -100,6 +100,8 @@ TrotStack::TrotStack(const model::RobotModel& model, const TrotConfig& config)
   require(config_.step_slope_min_rad > 0.0 && config_.step_slope_min_rad < 1.5,
           "step_slope_min_rad", "in (0, 1.5) rad", config_.step_slope_min_rad);
   require(config_.stepped_memory_s >= 0.0, "stepped_memory_s", ">= 0 s", config_.stepped_memory_s);
+  require(config_.swing_apex_phase_min > 0.0 && config_.swing_apex_phase_min <= 0.5,
+          "swing_apex_phase_min", "in (0, 0.5]", config_.swing_apex_phase_min);
   arm_q_ref_ = Eigen::VectorXd::Zero(kNumArmJoints);
   arm_qd_ref_ = Eigen::VectorXd::Zero(kNumArmJoints);
   swing_task_ = makeTask("swing_feet", kSwingFootRows, 0);
@@ -398,6 +400,7 @@ void TrotStack::updateContacts(const model::RobotDynamics& dyn, const control::R
       plan::SwingShape shape;
       shape.swing_height_m =
           stepped_s_ > 0.0 ? config_.stepped_swing_height_m : config_.swing.swing_height_m;
+      shape.apex_phase_min = stepped_s_ > 0.0 ? 0.5 : config_.swing_apex_phase_min;
       if (stepped_s_ > 0.0 && stepped_down_) {
         // Going down steps: aim a riser lower, so that the foot finds the next tread in its
         // swing (an early touchdown) instead of searching for it after the schedule's touchdown

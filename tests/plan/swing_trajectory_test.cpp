@@ -1,6 +1,6 @@
 // SwingTrajectory against central finite differences of its own position (velocity) and velocity
-// (acceleration) in time, its endpoint conditions, the apex, a riser hit's restart (the retreat),
-// and input checks.
+// (acceleration) in time, its endpoint conditions, the apex (at mid-swing, and early on a descent,
+// against the quintic's peak speed), a riser hit's restart (the retreat), and input checks.
 #include "quadarm/plan/swing_trajectory.h"
 
 #include <array>
@@ -49,10 +49,26 @@ SwingTrajectory makeRetry() {
   return swing;
 }
 
+// Down a ramp: the foothold 10 cm below the lift-off, 8 cm of swing height. It rises 8 cm and
+// comes down 18: with apex_phase_min 0.25 the apex comes at 8 / 26 of the swing.
+const Eigen::Vector3d kDownhillFoothold_m{0.25, 0.12, 0.0265 - 0.10};
+constexpr double kDownhillApexPhase = 0.08 / (0.08 + 0.18);
+
+SwingTrajectory makeDescent(double apex_phase_min) {
+  SwingParams p;
+  p.horizontal_end_phase = 0.85;
+  SwingTrajectory swing(p);
+  SwingShape shape;
+  shape.swing_height_m = 0.08;
+  shape.apex_phase_min = apex_phase_min;
+  EXPECT_TRUE(swing.start(kLiftoff_m, kDownhillFoothold_m, kSwingDuration_s, shape));
+  return swing;
+}
+
 // Each finite-difference test runs with the horizontal move over the whole swing, ending early,
-// and with a riser hit's retreat in front of it.
-std::array<SwingTrajectory, 3> finiteDifferenceSwings() {
-  return {makeSwing(0.01, 1.0), makeSwing(0.01, 0.85), makeRetry()};
+// with a riser hit's retreat in front of it, and with the apex early on a descent.
+std::array<SwingTrajectory, 4> finiteDifferenceSwings() {
+  return {makeSwing(0.01, 1.0), makeSwing(0.01, 0.85), makeRetry(), makeDescent(0.25)};
 }
 
 TEST(SwingTrajectory, VelocityIsTheTimeDerivativeOfPosition) {
@@ -145,6 +161,53 @@ TEST(SwingTrajectory, IsContinuousInVelocityAndAccelerationAcrossTheApex) {
   EXPECT_LT((before.pos_m - after.pos_m).norm(), 1e-8);
   EXPECT_LT((before.vel_m_s - after.vel_m_s).norm(), 1e-6);
   EXPECT_LT(std::abs(before.acc_m_s2.z() - after.acc_m_s2.z()), 1e-5);
+}
+
+TEST(SwingTrajectory, ADescentPeaksEarlySoThatItsRiseAndDescentPeakAtTheSameSpeed) {
+  const SwingTrajectory swing = makeDescent(0.25);
+  EXPECT_NEAR(swing.apexPhase(), kDownhillApexPhase, 1e-15);
+  const double apex_m = kLiftoff_m.z() + 0.08;  // the higher end (the lift-off) plus the height
+  EXPECT_NEAR(swing.apexHeight_m(), apex_m, 1e-15);
+  const SwingSample top = swing.sample(kDownhillApexPhase);
+  EXPECT_NEAR(top.pos_m.z(), apex_m, 1e-15);
+  EXPECT_NEAR(top.vel_m_s.z(), 0.0, 1e-15);
+  // Sampled finely, the fastest rise and the fastest descent are the same speed, 1.875 H / tau
+  // for each part (H its height, tau its time), and the apex is the highest point.
+  double up = 0.0, down = 0.0, highest = -std::numeric_limits<double>::infinity();
+  for (int i = 0; i <= 20000; ++i) {
+    const SwingSample s = swing.sample(i / 20000.0);
+    up = std::max(up, s.vel_m_s.z());
+    down = std::max(down, -s.vel_m_s.z());
+    highest = std::max(highest, s.pos_m.z());
+  }
+  const double peak_m_s = 1.875 * 0.08 / (kDownhillApexPhase * kSwingDuration_s);
+  EXPECT_NEAR(up, peak_m_s, 1e-6);
+  EXPECT_NEAR(down, peak_m_s, 1e-6);
+  EXPECT_LE(highest, apex_m + 1e-15);
+  EXPECT_NEAR(highest, apex_m, 1e-12);  // the grid misses the apex phase by up to 2.5e-5
+  // With the apex at mid-swing the same swing comes down at 18 / 8 of its rising speed, 1.38
+  // times the early apex's peak.
+  const SwingTrajectory mid = makeDescent(0.5);
+  EXPECT_NEAR(mid.apexPhase(), 0.5, 1e-15);
+  EXPECT_NEAR(-mid.sample(0.75).vel_m_s.z(), 1.875 * 0.18 / (0.5 * kSwingDuration_s), 1e-12);
+  EXPECT_NEAR(mid.sample(0.25).vel_m_s.z(), 1.875 * 0.08 / (0.5 * kSwingDuration_s), 1e-12);
+  EXPECT_GT(-mid.sample(0.75).vel_m_s.z(), 1.35 * peak_m_s);
+}
+
+TEST(SwingTrajectory, TheApexComesNoEarlierThanTheShapeAllowsAndNeverAfterMidSwing) {
+  EXPECT_NEAR(makeDescent(0.4).apexPhase(), 0.4, 1e-15);
+  EXPECT_NEAR(makeDescent(0.4).sample(0.4).vel_m_s.z(), 0.0, 1e-15);
+  // A step up rises further than it comes down: its apex stays at mid-swing.
+  SwingTrajectory up;
+  SwingShape shape;
+  shape.apex_phase_min = 0.25;
+  ASSERT_TRUE(up.start(kLiftoff_m, kFoothold_m, kSwingDuration_s, shape));
+  EXPECT_NEAR(up.apexPhase(), 0.5, 1e-15);
+  // Level ground: rise and descent are equal, the apex at mid-swing.
+  SwingTrajectory level;
+  ASSERT_TRUE(level.start(kLiftoff_m, kLiftoff_m + Eigen::Vector3d(0.15, 0.0, 0.0),
+                          kSwingDuration_s, shape));
+  EXPECT_NEAR(level.apexPhase(), 0.5, 1e-15);
 }
 
 TEST(SwingTrajectory, ChainRuleScalesWithTheDuration) {
@@ -271,6 +334,11 @@ TEST(SwingTrajectory, RefusesABadShapeAndKeepsTheLastSwing) {
   EXPECT_FALSE(swing.start(kLiftoff_m, other, 0.3, shape(0.1, back, 0.0)));   // no time to back
   EXPECT_FALSE(swing.start(kLiftoff_m, other, 0.3, shape(0.1, back, 0.85)));  // none to go on
   EXPECT_FALSE(swing.start(kLiftoff_m, other, 0.3, shape(0.1, Eigen::Vector2d::Zero(), 0.25)));
+  for (double bad_apex : {0.0, -0.1, 0.51, nan}) {
+    SwingShape s = shape(0.1, back, 0.25);
+    s.apex_phase_min = bad_apex;
+    EXPECT_FALSE(swing.start(kLiftoff_m, other, 0.3, s)) << "apex_phase_min " << bad_apex;
+  }
   EXPECT_LT((swing.foothold_m() - kFoothold_m).norm(), 1e-15);
   EXPECT_NEAR(swing.apexHeight_m(), kFoothold_m.z() + 0.12, 1e-15);
 }

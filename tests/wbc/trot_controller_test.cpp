@@ -327,6 +327,24 @@ TEST(TrotControllerTest, RefusesARiserRestartThatNoSwingCouldRun) {
   EXPECT_THROW(TrotController(robot(), config), std::invalid_argument);
 }
 
+TEST(TrotControllerTest, RefusesAnApexPhaseNoSwingCouldRun) {
+  // SwingTrajectory refuses an apex_phase_min outside (0, 0.5]: every lift-off would be refused.
+  TrotConfig config;
+  config.swing_apex_phase_min = 0.6;
+  try {
+    TrotController controller(robot(), config);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("TrotConfig.swing_apex_phase_min"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("got 0.6"), std::string::npos) << msg;
+  }
+  config.swing_apex_phase_min = 0.0;
+  EXPECT_THROW(TrotController(robot(), config), std::invalid_argument);
+  config.swing_apex_phase_min = 0.5;
+  EXPECT_NO_THROW(TrotController(robot(), config));
+}
+
 TEST(TrotControllerTest, TickAllocatesNothingThroughLiftOffsTouchdownsAndReplans) {
   sim::Simulation sim(kModels + "/scenes/flat.xml", sim::SimConfig{});
   sim.reset(robot().standPose(), model::VectorV::Zero());

@@ -4,17 +4,26 @@
 // Horizontally (x, y): p = p_lo + (p_fh - p_lo) s(phi / e), with the quintic blend
 // s(u) = u^3 (10 - 15 u + 6 u^2), phi = t / T in [0, 1], e the horizontal end phase (u clamped to
 // [0, 1]): zero velocity and acceleration at lift-off and from phase e on, so that the foot comes
-// down its last part vertically. Vertically: the same blend on each half, rising from the lift-off
-// height to the apex max(z_lo, z_fh) + swing height over the first half and descending to z_fh -
-// touchdown_depth over the second, so the vertical velocity and acceleration are zero at lift-off,
-// at the apex (mid-swing) and at touchdown (C2). Velocity and acceleration carry the chain-rule
-// factors 1/T and 1/T^2 (2/T and 4/T^2 on a half).
+// down its last part vertically. Vertically: the same blend on each part, rising from the lift-off
+// height to the apex max(z_lo, z_fh) + swing height over phases [0, a] and descending to z_fh -
+// touchdown_depth over [a, 1], so the vertical velocity and acceleration are zero at lift-off, at
+// the apex and at touchdown (C2). The apex phase a is mid-swing (1/2) unless the shape lets it
+// come earlier (below). Velocity and acceleration carry the chain-rule factors 1/(a T) and
+// 1/(a T)^2 on the rise, 1/((1 - a) T) and its square on the descent.
 //
-// A swing may also be given its own shape (SwingShape): its apex height, and a retreat: over
-// phases [0, retreat_phase] the foot first moves horizontally back to liftoff + retreat, then from
-// there to the foothold over [retreat_phase, e], each leg the same quintic blend, so that the path
-// stays C2. A riser hit (wbc/trot_stack.h) restarts the swing this way from where the foot hit:
-// back off the riser's face, up over its edge, and on.
+// A swing that comes down further than it rose (down a ramp: the foothold below the lift-off)
+// may peak earlier, at a = rise / (rise + descent) but not before the shape's apex_phase_min, so
+// that both parts reach the same peak vertical speed (a quintic over height H in time tau peaks at
+// 1.875 H / tau). With the apex at mid-swing, a 20 deg descent's front foot came down the swing
+// height and the drop to its foothold in the swing's last 0.1 s; its calf extended at the bound of
+// the joint-speed rows, and the QP took the rest of the foot's acceleration from the trunk: the
+// planned support fell under 0.3 of the weight on most descending steps (docs/wbc.md).
+//
+// A swing may also be given its own shape (SwingShape): its apex height and earliest apex phase,
+// and a retreat: over phases [0, retreat_phase] the foot first moves horizontally back to
+// liftoff + retreat, then from there to the foothold over [retreat_phase, e], each leg the same
+// quintic blend, so that the path stays C2. A riser hit (wbc/trot_stack.h) restarts the swing
+// this way from where the foot hit: back off the riser's face, up over its edge, and on.
 #include <Eigen/Core>
 
 namespace quadarm::plan {
@@ -36,6 +45,8 @@ struct SwingShape {
   double swing_height_m = 0.08;  // apex above the higher of lift-off and foothold (m)
   Eigen::Vector2d retreat_m = Eigen::Vector2d::Zero();  // the horizontal back-off (world, m)
   double retreat_phase = 0.0;  // the phase by which it is done: 0 (none) or in (0, e)
+  // The earliest apex phase, in (0, 0.5]: 0.5 keeps the apex at mid-swing whatever the heights.
+  double apex_phase_min = 0.5;
 };
 
 // Position (m), velocity (m/s), acceleration (m/s^2) of the foot, world frame.
@@ -63,7 +74,8 @@ class SwingTrajectory {
   bool start(const Eigen::Vector3d& liftoff_m, const Eigen::Vector3d& foothold_m,
              double duration_s);
   // The same with its own shape. Also refused: a non-finite or negative height, a non-finite
-  // retreat, or a retreat phase outside [0, horizontal_end_phase) (0 only without a retreat).
+  // retreat, a retreat phase outside [0, horizontal_end_phase) (0 only without a retreat), or an
+  // apex_phase_min outside (0, 0.5].
   bool start(const Eigen::Vector3d& liftoff_m, const Eigen::Vector3d& foothold_m, double duration_s,
              const SwingShape& shape);
 
@@ -76,7 +88,8 @@ class SwingTrajectory {
   const Eigen::Vector3d& liftoff_m() const { return liftoff_; }
   const Eigen::Vector3d& foothold_m() const { return foothold_; }
   double duration_s() const { return duration_s_; }
-  double apexHeight_m() const { return apex_z_; }      // world z at mid-swing
+  double apexHeight_m() const { return apex_z_; }      // world z at the apex
+  double apexPhase() const { return apex_phase_; }     // in (0, 0.5]
   double touchdownHeight_m() const { return end_z_; }  // world z aimed at touchdown
   const SwingParams& params() const { return params_; }
 
@@ -88,6 +101,7 @@ class SwingTrajectory {
   double retreat_phase_ = 0.0;
   double duration_s_ = 1.0;
   double apex_z_ = 0.0;
+  double apex_phase_ = 0.5;
   double end_z_ = 0.0;
 };
 

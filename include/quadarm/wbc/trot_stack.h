@@ -77,6 +77,13 @@ struct TrotConfig : CoreConfig {
   // know, which it then took over in one tick.
   // The horizontal move ends at phase 0.85: the feet land at rest even when they land early.
   plan::SwingParams swing{0.08, 0.0, 0.85};
+  // Flat and ramp swings that come down further than they rose peak earlier, down to this phase
+  // (plan/swing_trajectory.h): with the apex at mid-swing, slope20's descending front feet came
+  // down at their calves' speed bound, and the QP took the rest of their acceleration from the
+  // trunk's support: 81 planned-fall ticks in slope20, 11 at 0.4, the same at 0.3. Stepped
+  // swings keep mid-swing (below): at 0.4 there, 2 of the 18 other stairs variants fell against
+  // none, and with flat and ramp swings only at 0.4, 55 of the 60 stairs variants pass (54 at 0.5).
+  double swing_apex_phase_min = 0.4;
   PointGains swing_gains{350.0, 37.0};
   PoseGains orientation_gains{0.0, 0.0, 400.0, 40.0};
   MomentumGains momentum_gains;
