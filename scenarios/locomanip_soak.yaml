@@ -31,7 +31,7 @@ expect:
   fell: false
   leg_terrain_contact_ticks: {max: 0}
   # Planned falls: none in 600 s at this seed (11 before the swings down peaked early), 0-8 in
-  # 120 s at seeds 41-44 (docs/metrics.md): a guard.
+  # 120 s at seeds 41-44 (docs/wbc.md, "Swings that peak early"): a guard.
   planned_fall_ticks: {max: 20}
   qp_fallback_ticks: {max: 0}
   nonfinite_state_ticks: {max: 0}

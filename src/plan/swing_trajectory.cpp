@@ -40,7 +40,7 @@ bool SwingTrajectory::start(const Eigen::Vector3d& liftoff_m, const Eigen::Vecto
   if (!liftoff_m.allFinite() || !foothold_m.allFinite() || !std::isfinite(duration_s) ||
       duration_s <= 0.0 || !std::isfinite(shape.swing_height_m) || shape.swing_height_m < 0.0 ||
       !shape.retreat_m.allFinite() || !phase_ok ||
-      !(shape.apex_phase_min > 0.0 && shape.apex_phase_min <= 0.5)) {
+      !(shape.apex_phase_min >= 0.1 && shape.apex_phase_min <= 0.5)) {
     return false;
   }
   liftoff_ = liftoff_m;

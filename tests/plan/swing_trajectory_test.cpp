@@ -171,6 +171,13 @@ TEST(SwingTrajectory, ADescentPeaksEarlySoThatItsRiseAndDescentPeakAtTheSameSpee
   const SwingSample top = swing.sample(kDownhillApexPhase);
   EXPECT_NEAR(top.pos_m.z(), apex_m, 1e-15);
   EXPECT_NEAR(top.vel_m_s.z(), 0.0, 1e-15);
+  // C2 across the early apex, as across the mid-swing one.
+  const double eps = 1e-9;
+  const SwingSample before = swing.sample(kDownhillApexPhase - eps);
+  const SwingSample after = swing.sample(kDownhillApexPhase + eps);
+  EXPECT_LT((before.pos_m - after.pos_m).norm(), 1e-8);
+  EXPECT_LT((before.vel_m_s - after.vel_m_s).norm(), 1e-6);
+  EXPECT_LT(std::abs(before.acc_m_s2.z() - after.acc_m_s2.z()), 1e-5);
   // Sampled finely, the fastest rise and the fastest descent are the same speed, 1.875 H / tau
   // for each part (H its height, tau its time), and the apex is the highest point.
   double up = 0.0, down = 0.0, highest = -std::numeric_limits<double>::infinity();
@@ -334,7 +341,7 @@ TEST(SwingTrajectory, RefusesABadShapeAndKeepsTheLastSwing) {
   EXPECT_FALSE(swing.start(kLiftoff_m, other, 0.3, shape(0.1, back, 0.0)));   // no time to back
   EXPECT_FALSE(swing.start(kLiftoff_m, other, 0.3, shape(0.1, back, 0.85)));  // none to go on
   EXPECT_FALSE(swing.start(kLiftoff_m, other, 0.3, shape(0.1, Eigen::Vector2d::Zero(), 0.25)));
-  for (double bad_apex : {0.0, -0.1, 0.51, nan}) {
+  for (double bad_apex : {0.0, 0.09, -0.1, 0.51, nan}) {
     SwingShape s = shape(0.1, back, 0.25);
     s.apex_phase_min = bad_apex;
     EXPECT_FALSE(swing.start(kLiftoff_m, other, 0.3, s)) << "apex_phase_min " << bad_apex;

@@ -328,7 +328,7 @@ TEST(TrotControllerTest, RefusesARiserRestartThatNoSwingCouldRun) {
 }
 
 TEST(TrotControllerTest, RefusesAnApexPhaseNoSwingCouldRun) {
-  // SwingTrajectory refuses an apex_phase_min outside (0, 0.5]: every lift-off would be refused.
+  // SwingTrajectory refuses an apex_phase_min outside [0.1, 0.5]: every lift-off would be refused.
   TrotConfig config;
   config.swing_apex_phase_min = 0.6;
   try {
@@ -339,7 +339,7 @@ TEST(TrotControllerTest, RefusesAnApexPhaseNoSwingCouldRun) {
     EXPECT_NE(msg.find("TrotConfig.swing_apex_phase_min"), std::string::npos) << msg;
     EXPECT_NE(msg.find("got 0.6"), std::string::npos) << msg;
   }
-  config.swing_apex_phase_min = 0.0;
+  config.swing_apex_phase_min = 0.05;
   EXPECT_THROW(TrotController(robot(), config), std::invalid_argument);
   config.swing_apex_phase_min = 0.5;
   EXPECT_NO_THROW(TrotController(robot(), config));

@@ -11,13 +11,14 @@
 // come earlier (below). Velocity and acceleration carry the chain-rule factors 1/(a T) and
 // 1/(a T)^2 on the rise, 1/((1 - a) T) and its square on the descent.
 //
-// A swing that comes down further than it rose (down a ramp: the foothold below the lift-off)
-// may peak earlier, at a = rise / (rise + descent) but not before the shape's apex_phase_min, so
-// that both parts reach the same peak vertical speed (a quintic over height H in time tau peaks at
-// 1.875 H / tau). With the apex at mid-swing, a 20 deg descent's front foot came down the swing
-// height and the drop to its foothold in the swing's last 0.1 s; its calf extended at the bound of
-// the joint-speed rows, and the QP took the rest of the foot's acceleration from the trunk: the
-// planned support fell under 0.3 of the weight on most descending steps (docs/wbc.md).
+// A swing that comes down further than it rose (down a ramp: the foothold below the lift-off, or
+// a touchdown depth) may peak earlier, at a = rise / (rise + descent) but not before the shape's
+// apex_phase_min, so that both parts reach the same peak vertical speed (a quintic over height H in
+// time tau peaks at 1.875 H / tau). With the apex at mid-swing, a 20 deg descent's front foot came
+// down the swing height and the drop to its foothold in the swing's last 0.1 s; its calf extended
+// at the bound of the joint-speed rows, and the QP took the rest of the foot's acceleration from
+// the trunk: the planned support fell under 0.3 of the weight on most descending steps
+// (docs/wbc.md).
 //
 // A swing may also be given its own shape (SwingShape): its apex height and earliest apex phase,
 // and a retreat: over phases [0, retreat_phase] the foot first moves horizontally back to
@@ -40,12 +41,14 @@ struct SwingParams {
   double horizontal_end_phase = 1.0;
 };
 
-// The shape of one swing, overriding the parameters' apex height (see the header comment).
+// The shape of one swing, overriding the parameters' apex height, with its earliest apex phase
+// (see the header comment).
 struct SwingShape {
   double swing_height_m = 0.08;  // apex above the higher of lift-off and foothold (m)
   Eigen::Vector2d retreat_m = Eigen::Vector2d::Zero();  // the horizontal back-off (world, m)
   double retreat_phase = 0.0;  // the phase by which it is done: 0 (none) or in (0, e)
-  // The earliest apex phase, in (0, 0.5]: 0.5 keeps the apex at mid-swing whatever the heights.
+  // The earliest apex phase, in [0.1, 0.5]: 0.5 keeps the apex at mid-swing whatever the heights.
+  // (Under 0.1 a rise would take under a tenth of the swing.)
   double apex_phase_min = 0.5;
 };
 
@@ -75,7 +78,7 @@ class SwingTrajectory {
              double duration_s);
   // The same with its own shape. Also refused: a non-finite or negative height, a non-finite
   // retreat, a retreat phase outside [0, horizontal_end_phase) (0 only without a retreat), or an
-  // apex_phase_min outside (0, 0.5].
+  // apex_phase_min outside [0.1, 0.5].
   bool start(const Eigen::Vector3d& liftoff_m, const Eigen::Vector3d& foothold_m, double duration_s,
              const SwingShape& shape);
 
@@ -89,7 +92,7 @@ class SwingTrajectory {
   const Eigen::Vector3d& foothold_m() const { return foothold_; }
   double duration_s() const { return duration_s_; }
   double apexHeight_m() const { return apex_z_; }      // world z at the apex
-  double apexPhase() const { return apex_phase_; }     // in (0, 0.5]
+  double apexPhase() const { return apex_phase_; }     // in [0.1, 0.5]
   double touchdownHeight_m() const { return end_z_; }  // world z aimed at touchdown
   const SwingParams& params() const { return params_; }
 

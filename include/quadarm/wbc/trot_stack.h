@@ -81,8 +81,9 @@ struct TrotConfig : CoreConfig {
   // (plan/swing_trajectory.h): with the apex at mid-swing, slope20's descending front feet came
   // down at their calves' speed bound, and the QP took the rest of their acceleration from the
   // trunk's support: 81 planned-fall ticks in slope20, 11 at 0.4, the same at 0.3. Stepped
-  // swings keep mid-swing (below): at 0.4 there, 2 of the 18 other stairs variants fell against
-  // none, and with flat and ramp swings only at 0.4, 55 of the 60 stairs variants pass (54 at 0.5).
+  // swings keep mid-swing (below): at 0.4 there too, 2 of the 18 other stairs variants fell
+  // against none at 0.5. As it is, 1 of those 18 falls (the 12 cm risers at 0.25 m/s, which fail
+  // most often anyway), and 55 of the wider 60 stairs variants pass against 54 (docs/wbc.md).
   double swing_apex_phase_min = 0.4;
   PointGains swing_gains{350.0, 37.0};
   PoseGains orientation_gains{0.0, 0.0, 400.0, 40.0};
