@@ -22,6 +22,19 @@ const model::RobotModel& robot() {
   return model;
 }
 
+// The controller refuses `config` with an error naming TrotConfig.<field> and the value it got.
+void expectRefusedNaming(const TrotConfig& config, const std::string& field,
+                         const std::string& got) {
+  try {
+    TrotController controller(robot(), config);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("TrotConfig." + field), std::string::npos) << msg;
+    EXPECT_NE(msg.find("got " + got), std::string::npos) << msg;
+  }
+}
+
 TEST(TrotControllerTest, TrotsForwardThreeSecondsAtTheCommandedSpeed) {
   sim::Simulation sim(kModels + "/scenes/flat.xml", sim::SimConfig{});
   sim.reset(robot().standPose(), model::VectorV::Zero());
@@ -294,14 +307,7 @@ TEST(TrotControllerTest, RefusesASwingCorrectionThatWouldEndPastTheHorizontalMov
   TrotConfig config;
   config.swing.horizontal_end_phase = 0.75;
   config.retarget_max_phase = 0.7;
-  try {
-    TrotController controller(robot(), config);
-    FAIL() << "no exception";
-  } catch (const std::invalid_argument& e) {
-    const std::string msg = e.what();
-    EXPECT_NE(msg.find("TrotConfig.retarget_max_phase"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("got 0.7"), std::string::npos) << msg;
-  }
+  expectRefusedNaming(config, "retarget_max_phase", "0.7");
   config.retarget_max_phase = 0.65;
   EXPECT_NO_THROW(TrotController(robot(), config));
 }
@@ -311,14 +317,7 @@ TEST(TrotControllerTest, RefusesARiserRestartThatNoSwingCouldRun) {
   // it and a riser hit would silently go unanswered.
   TrotConfig config;
   config.riser_retreat_phase = config.swing.horizontal_end_phase;
-  try {
-    TrotController controller(robot(), config);
-    FAIL() << "no exception";
-  } catch (const std::invalid_argument& e) {
-    const std::string msg = e.what();
-    EXPECT_NE(msg.find("TrotConfig.riser_retreat_phase"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("got 0.85"), std::string::npos) << msg;
-  }
+  expectRefusedNaming(config, "riser_retreat_phase", "0.85");
   config = TrotConfig{};
   config.riser_retry_duration_s = 0.0;
   EXPECT_THROW(TrotController(robot(), config), std::invalid_argument);
@@ -331,14 +330,7 @@ TEST(TrotControllerTest, RefusesAnApexPhaseNoSwingCouldRun) {
   // SwingTrajectory refuses an apex_phase_min outside [0.1, 0.5]: every lift-off would be refused.
   TrotConfig config;
   config.swing_apex_phase_min = 0.6;
-  try {
-    TrotController controller(robot(), config);
-    FAIL() << "no exception";
-  } catch (const std::invalid_argument& e) {
-    const std::string msg = e.what();
-    EXPECT_NE(msg.find("TrotConfig.swing_apex_phase_min"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("got 0.6"), std::string::npos) << msg;
-  }
+  expectRefusedNaming(config, "swing_apex_phase_min", "0.6");
   config.swing_apex_phase_min = 0.05;
   EXPECT_THROW(TrotController(robot(), config), std::invalid_argument);
   config.swing_apex_phase_min = 0.5;
