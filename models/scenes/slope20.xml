@@ -1,6 +1,6 @@
 <mujoco model="quadarm_slope20">
 <!--
-  20 degree slope, friction 0.5 everywhere (floor and ramps). Profile along x (y in [-1.5, 1.5]):
+  20 degree slope, friction 0.5 everywhere (floor and ramps). Profile along x (y in [-4, 4]):
     x < 1.00000            flat floor, z = 0 (the robot starts at x = 0, its front feet at x = 0.23)
     1.00000 .. 2.09899    ramp up at 20 deg (horizontal run 1.09899 = 0.4 / tan 20 deg, slope length 1.16952)
     2.09899 .. 3.59899    flat top, z = 0.4, 1.5 m long
@@ -33,8 +33,8 @@
   <worldbody>
     <light name="sun" directional="true" pos="0 0 5" dir="0.3 0.2 -1" diffuse="0.6 0.6 0.6" specular="0.2 0.2 0.2" castshadow="false"/>
     <geom name="floor" type="plane" size="0 0 0.05" material="groundplane" group="0" contype="1" conaffinity="1" condim="3" priority="1" friction="0.5 0.005 0.0001"/>
-    <geom name="ramp_up" type="box" size="0.68476088 1.5 0.262835554" pos="1.54542128 0 -0.0811866454" quat="0.984807753 0 -0.173648178 0" material="terrain" group="0" contype="1" conaffinity="1" condim="3" priority="1" friction="0.5 0.005 0.0001"/>
-    <geom name="plateau" type="box" size="0.75 1.5 0.25" pos="2.84899097 0 0.15" material="terrain" group="0" contype="1" conaffinity="1" condim="3" priority="1" friction="0.5 0.005 0.0001"/>
-    <geom name="ramp_down" type="box" size="0.68476088 1.5 0.262835554" pos="4.15256066 0 -0.0811866454" quat="0.984807753 0 0.173648178 0" material="terrain" group="0" contype="1" conaffinity="1" condim="3" priority="1" friction="0.5 0.005 0.0001"/>
+    <geom name="ramp_up" type="box" size="0.68476088 4.0 0.262835554" pos="1.54542128 0 -0.0811866454" quat="0.984807753 0 -0.173648178 0" material="terrain" group="0" contype="1" conaffinity="1" condim="3" priority="1" friction="0.5 0.005 0.0001"/>
+    <geom name="plateau" type="box" size="0.75 4.0 0.25" pos="2.84899097 0 0.15" material="terrain" group="0" contype="1" conaffinity="1" condim="3" priority="1" friction="0.5 0.005 0.0001"/>
+    <geom name="ramp_down" type="box" size="0.68476088 4.0 0.262835554" pos="4.15256066 0 -0.0811866454" quat="0.984807753 0 0.173648178 0" material="terrain" group="0" contype="1" conaffinity="1" condim="3" priority="1" friction="0.5 0.005 0.0001"/>
   </worldbody>
 </mujoco>

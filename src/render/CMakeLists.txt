@@ -45,7 +45,7 @@ set(QUADARM_TOOL_TEST_ENV
   QUADARM_CLI=$<TARGET_FILE:quadarm>
   QUADARM_VIEWER=$<TARGET_FILE:quadarm-viewer>
   QUADARM_SOURCE_DIR=${PROJECT_SOURCE_DIR})
-foreach(script video_test plot_run_test viewer_test)
+foreach(script video_test plot_run_test viewer_test seed_sweep_test)
   add_test(NAME tools.${script}
            COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/tools/${script}.py -v)
   set_tests_properties(tools.${script} PROPERTIES ENVIRONMENT "${QUADARM_TOOL_TEST_ENV}"

@@ -1,0 +1,100 @@
+"""tools/seed_sweep over a short random-operator scenario: every seed runs with its own --seed
+(the metrics each run writes record it, and the random operator's motion differs between them),
+the summary counts the seeds that met their expectations and names what the others missed, and a
+bad input stops the sweep with an error that names it."""
+import json
+import os
+import unittest
+
+from tool_support import CLI, SOURCE_DIR, run, temp_dir
+
+SEED_SWEEP = os.path.join(SOURCE_DIR, "tools", "seed_sweep")
+
+# 1 s of random hand commands in manipulation mode: a second of simulation per seed.
+SCENARIO = """format_version: 1
+name: sweep_probe
+description: a short random operator for the seed_sweep test
+scene: flat
+duration_s: 1.0
+initial: {mode: manipulation}
+controller: {type: wbc}
+timeline:
+  - at_s: 0.2
+    for_s: 0.8
+    random_teleop: {seed: 1, max_linear_m_s: 0.15, max_angular_rad_s: 0.5, hold_s: [0.1, 0.3]}
+expect:
+  fell: %s
+"""
+
+
+def write_scenario(directory, fell="false", name="probe.yaml"):
+    path = os.path.join(directory, name)
+    with open(path, "w") as f:
+        f.write(SCENARIO % fell)
+    return path
+
+
+def sweep(scenario, out, *extra):
+    return run([SEED_SWEEP, scenario, "--quadarm", CLI, "--out", out, "--jobs", "2", *extra])
+
+
+class SeedSweepTest(unittest.TestCase):
+    def test_every_seed_runs_with_its_own_seed(self):
+        d = temp_dir(self)
+        out = os.path.join(d, "out")
+        proc = sweep(write_scenario(d), out, "--seeds", "3-5")
+        self.assertEqual(proc.returncode, 0, proc.stdout + proc.stderr)
+        with open(os.path.join(out, "summary.json")) as f:
+            summary = json.load(f)
+        self.assertEqual(summary["seeds"], [3, 4, 5])
+        self.assertEqual(summary["met"], [3, 4, 5])
+        self.assertEqual(summary["failed"], {})
+        self.assertEqual(summary["met_fraction"], 1.0)
+        self.assertIn("probe: 3 of 3 seeds met every expectation (100 %)", proc.stdout)
+        errors = []
+        for seed in (3, 4, 5):
+            with open(os.path.join(out, f"seed_{seed}.json")) as f:
+                metrics = json.load(f)
+            self.assertEqual(metrics["seed"], seed)
+            errors.append(metrics["ee_pos_err_rms_m"])
+        # The seed reached the random operator: the hand's motion, and its tracking, differ.
+        self.assertEqual(len(set(errors)), 3, errors)
+
+    def test_missed_expectations_are_named_per_seed(self):
+        d = temp_dir(self)
+        out = os.path.join(d, "out")
+        proc = sweep(write_scenario(d, fell="true"), out, "--seeds", "0-1")
+        self.assertEqual(proc.returncode, 1, proc.stdout + proc.stderr)
+        with open(os.path.join(out, "summary.json")) as f:
+            summary = json.load(f)
+        self.assertEqual(summary["met"], [])
+        self.assertEqual(summary["failed"], {"0": ["fell"], "1": ["fell"]})
+        self.assertEqual(summary["fell"], [])
+        self.assertIn("0 of 2 seeds met every expectation (0 %); fell in 0; failing seeds: 0 1",
+                      proc.stdout)
+
+    def test_bad_input_names_what_is_wrong(self):
+        d = temp_dir(self)
+        good = write_scenario(d)
+        cases = [
+            ([good, "--seeds", "5-2"], "--seeds: expected FIRST <= LAST"),
+            ([good, "--seeds", "seven"], "--seeds: expected FIRST-LAST"),
+            ([os.path.join(d, "missing.yaml"), "--seeds", "0-1"], "missing.yaml"),
+        ]
+        bad = os.path.join(d, "bad.yaml")
+        with open(bad, "w") as f:
+            f.write(SCENARIO.replace("duration_s: 1.0", "duration_s: -1.0") % "false")
+        cases.append(([bad, "--seeds", "0-1"], "duration_s"))
+        for args, message in cases:
+            out = os.path.join(d, "out_" + str(len(message)))
+            proc = run([SEED_SWEEP, *args, "--quadarm", CLI, "--out", out])
+            self.assertEqual(proc.returncode, 2, args)
+            self.assertIn(message, proc.stderr, args)
+            self.assertFalse(os.path.exists(os.path.join(out, "summary.json")), args)
+        proc = run([SEED_SWEEP, good, "--quadarm", os.path.join(d, "no_such_binary")])
+        self.assertEqual(proc.returncode, 2)
+        self.assertIn("--quadarm: expected the quadarm executable", proc.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main()
