@@ -597,9 +597,13 @@ void TrotStack::addFoothold(int foot, const Eigen::Vector3d& p_m, bool sensed) {
     if (sensed) history_.add(foot, p_m);
     return;
   }
-  // The chord runs from where the last one ended: short steps (a slow walk) add up to one.
+  // The chord runs from where the last one ended: short steps (a slow walk) add up to one. Its
+  // run counts along the heading only (forward or back): stepping in place, a foot's steps are
+  // short and go any way, and one that wandered 5 cm sideways read a centimetre of foothold
+  // height as a steep side slope (TrotConfig::foot_slope_min_step_m).
   const Eigen::Vector3d step = p_m - fg.chord_base_m;
-  const bool chord_valid = step.head<2>().norm() >= config_.foot_slope_min_step_m;
+  const Eigen::Vector2d heading(std::cos(yaw_ref_rad_), std::sin(yaw_ref_rad_));
+  const bool chord_valid = std::abs(step.head<2>().dot(heading)) >= config_.foot_slope_min_step_m;
   // The line the foot looks ahead along.
   const Eigen::Vector2d along = stepDirection(step.head<2>());
   const Eigen::Vector2d chord = chord_valid ? stepGradient(step, along) : fg.gradient;

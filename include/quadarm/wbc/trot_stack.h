@@ -154,6 +154,13 @@ struct TrotConfig : CoreConfig {
   double foot_ahead_min_m = 0.1;
   double foot_ahead_max_m = 0.35;
   double foot_ahead_lateral_max_m = 0.06;
+  // A chord's run counts along the heading (forward or back), not across: stepping in place at
+  // the ramp's foot after a stop, a hind foot's chord that had wandered sideways tilted its cone
+  // 14 deg to the side on flat floor, where it held only its 5 N floor (the HQP planned 60 N of
+  // support), and the trot slid down the ramp. The random operator on the slope (tools/
+  // seed_sweep sweeps/slope20_random.yaml, 160 seeds) met its expectations in 137 runs against
+  // 128; at 0.1-0.3 m/s in 151 against 138. A walk straight sideways updates no chord: its feet
+  // keep the ground of their last forward or backward step.
   double foot_slope_min_step_m = 0.05;
   double foot_slope_deadband = 0.03;
   double foot_narrow_max_rad = 0.2;
