@@ -277,10 +277,13 @@ bool TrotStack::startRiserRetry(int foot, const Eigen::Vector3d& hit_m) {
   return true;
 }
 
+Eigen::Vector2d TrotStack::headingDirection() const {
+  return Eigen::Vector2d(std::cos(yaw_ref_rad_), std::sin(yaw_ref_rad_));
+}
+
 Eigen::Vector2d TrotStack::stepDirection(const Eigen::Vector2d& step_m) const {
   const double length_m = step_m.norm();
-  if (length_m < kStepInPlace_m)
-    return Eigen::Vector2d(std::cos(yaw_ref_rad_), std::sin(yaw_ref_rad_));
+  if (length_m < kStepInPlace_m) return headingDirection();
   return step_m / length_m;
 }
 
@@ -602,8 +605,8 @@ void TrotStack::addFoothold(int foot, const Eigen::Vector3d& p_m, bool sensed) {
   // short and go any way, and one that wandered 5 cm sideways read a centimetre of foothold
   // height as a steep side slope (TrotConfig::foot_slope_min_step_m).
   const Eigen::Vector3d step = p_m - fg.chord_base_m;
-  const Eigen::Vector2d heading(std::cos(yaw_ref_rad_), std::sin(yaw_ref_rad_));
-  const bool chord_valid = std::abs(step.head<2>().dot(heading)) >= config_.foot_slope_min_step_m;
+  const bool chord_valid =
+      std::abs(step.head<2>().dot(headingDirection())) >= config_.foot_slope_min_step_m;
   // The line the foot looks ahead along.
   const Eigen::Vector2d along = stepDirection(step.head<2>());
   const Eigen::Vector2d chord = chord_valid ? stepGradient(step, along) : fg.gradient;

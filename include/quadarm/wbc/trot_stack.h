@@ -418,6 +418,8 @@ class TrotStack final : public TaskStack {
   double swingPhase(int foot) const;
   // False (nothing changed) if the restarted swing is refused.
   bool startRiserRetry(int foot, const Eigen::Vector3d& hit_m);
+  // The heading's unit direction (world, horizontal): the yaw reference's.
+  Eigen::Vector2d headingDirection() const;
   // The unit direction of a horizontal step (m), or the heading's for a step in place.
   Eigen::Vector2d stepDirection(const Eigen::Vector2d& step_m) const;
   // A step from a foot's last foothold to p: a tread-to-tread one (stepped ground).
