@@ -2,6 +2,8 @@
 (the metrics each run writes record it, and the random operator's motion differs between them),
 the summary counts the seeds that met their expectations and names what the others missed, and a
 bad input stops the sweep with an error that names it."""
+import importlib.machinery
+import importlib.util
 import json
 import os
 import unittest
@@ -27,6 +29,29 @@ expect:
 """
 
 
+# A sideways shove of 1500 N for 0.3 s: the robot falls within a second, whatever the seed.
+FALLING = """format_version: 1
+name: fall_probe
+description: a push that topples the robot, for the seed_sweep test
+scene: flat
+duration_s: 2.0
+initial: {mode: manipulation}
+controller: {type: wbc}
+timeline:
+  - {at_s: 0.2, for_s: 0.3, push: {body: trunk, force_N: [0, 1500, 0]}}
+expect:
+  fell: false
+"""
+
+
+def load_tool():
+    loader = importlib.machinery.SourceFileLoader("seed_sweep_tool", SEED_SWEEP)
+    spec = importlib.util.spec_from_loader(loader.name, loader)
+    module = importlib.util.module_from_spec(spec)
+    loader.exec_module(module)
+    return module
+
+
 def write_scenario(directory, fell="false", name="probe.yaml"):
     path = os.path.join(directory, name)
     with open(path, "w") as f:
@@ -50,7 +75,13 @@ class SeedSweepTest(unittest.TestCase):
         self.assertEqual(summary["met"], [3, 4, 5])
         self.assertEqual(summary["failed"], {})
         self.assertEqual(summary["met_fraction"], 1.0)
-        self.assertIn("probe: 3 of 3 seeds met every expectation (100 %)", proc.stdout)
+        # All met: the Wilson interval's lower end is n / (n + z^2), its upper end 1.
+        low, high = summary["met_fraction_95"]
+        self.assertAlmostEqual(low, 3.0 / (3.0 + 1.96**2), places=12)
+        self.assertEqual(high, 1.0)
+        self.assertEqual(summary["falls"], {})
+        self.assertIn("probe: 3 of 3 seeds met every expectation (100 %, 95 % interval 44-100 %)",
+                      proc.stdout)
         errors = []
         for seed in (3, 4, 5):
             with open(os.path.join(out, f"seed_{seed}.json")) as f:
@@ -70,8 +101,52 @@ class SeedSweepTest(unittest.TestCase):
         self.assertEqual(summary["met"], [])
         self.assertEqual(summary["failed"], {"0": ["fell"], "1": ["fell"]})
         self.assertEqual(summary["fell"], [])
-        self.assertIn("0 of 2 seeds met every expectation (0 %); fell in 0; failing seeds: 0 1",
+        self.assertIn("0 of 2 seeds met every expectation (0 %, 95 % interval 0-66 %); fell in 0; "
+                      "failing seeds: 0 1",
                       proc.stdout)
+
+    def test_falls_are_listed_with_when_and_why(self):
+        d = temp_dir(self)
+        out = os.path.join(d, "out")
+        path = os.path.join(d, "falling.yaml")
+        with open(path, "w") as f:
+            f.write(FALLING)
+        proc = sweep(path, out, "--seeds", "0-1")
+        self.assertEqual(proc.returncode, 1, proc.stdout + proc.stderr)
+        with open(os.path.join(out, "summary.json")) as f:
+            summary = json.load(f)
+        self.assertEqual(summary["fell"], [0, 1])
+        self.assertEqual(sorted(summary["falls"]), ["0", "1"])
+        for seed in ("0", "1"):
+            fall = summary["falls"][seed]
+            with open(os.path.join(out, f"seed_{seed}.json")) as f:
+                metrics = json.load(f)
+            # The run stopped at the fall: before its 2 s, after the push began at 0.2 s.
+            self.assertEqual(fall["t_s"], metrics["sim_time_s"])
+            self.assertGreater(fall["t_s"], 0.2)
+            self.assertLess(fall["t_s"], 2.0)
+            self.assertEqual(fall["reason"], metrics["fall_reason"])
+            self.assertNotEqual(fall["reason"], "")
+            self.assertIn(f"seed {seed} fell at {fall['t_s']:.2f} s: {fall['reason']}",
+                          proc.stdout)
+        self.assertIn("0 of 2 seeds met every expectation (0 %, 95 % interval 0-66 %); fell in 2",
+                      proc.stdout)
+
+    def test_interval_inverts_the_score_test(self):
+        # The Wilson interval is the set of p0 that a score test at z does not reject:
+        # (phat - p0)^2 = z^2 p0 (1 - p0) / n at both ends.
+        wilson = load_tool().wilson_interval
+        for k, n in ((69, 80), (76, 80), (1, 10), (0, 5), (5, 5), (151, 160)):
+            low, high = wilson(k, n)
+            phat = k / n
+            self.assertLessEqual(low, phat)
+            self.assertGreaterEqual(high, phat)
+            for p0 in (low, high):
+                if p0 in (0.0, 1.0) and p0 == phat:
+                    continue  # the end that coincides with an all-or-nothing sample
+                self.assertAlmostEqual((phat - p0) ** 2, 1.96**2 * p0 * (1 - p0) / n, places=12,
+                                       msg=f"{k}/{n} at {p0}")
+        self.assertEqual(wilson(0, 0), (0.0, 1.0))
 
     def test_bad_input_names_what_is_wrong(self):
         d = temp_dir(self)
