@@ -29,13 +29,14 @@ expect:
 """
 
 
-# A sideways shove of 1500 N for 0.3 s: the robot falls within a second, whatever the seed.
+# A sideways shove of 1500 N for 0.3 s: the robot falls within a second, whatever the seed. In
+# loco-manipulation mode, so that the run's metrics have progress_x_m.
 FALLING = """format_version: 1
 name: fall_probe
 description: a push that topples the robot, for the seed_sweep test
 scene: flat
 duration_s: 2.0
-initial: {mode: manipulation}
+initial: {mode: locomanipulation}
 controller: {type: wbc}
 timeline:
   - {at_s: 0.2, for_s: 0.3, push: {body: trunk, force_N: [0, 1500, 0]}}
@@ -127,7 +128,9 @@ class SeedSweepTest(unittest.TestCase):
             self.assertLess(fall["t_s"], 2.0)
             self.assertEqual(fall["reason"], metrics["fall_reason"])
             self.assertNotEqual(fall["reason"], "")
-            self.assertIn(f"seed {seed} fell at {fall['t_s']:.2f} s: {fall['reason']}",
+            self.assertEqual(fall["progress_x_m"], metrics["progress_x_m"])
+            self.assertIn(f"seed {seed} fell at {fall['t_s']:.2f} s, after "
+                          f"{fall['progress_x_m']:.2f} m of progress along x: {fall['reason']}",
                           proc.stdout)
         self.assertIn("0 of 2 seeds met every expectation (0 %, 95 % interval 0-66 %); fell in 2",
                       proc.stdout)
