@@ -235,8 +235,11 @@ void TrotStack::replanAfterDisturbance(const model::RobotDynamics& dyn) {
         c.count == kMaxSwingCorrections || g.swing_phase > config_.retarget_max_phase) {
       continue;
     }
+    // The MPC plans in the horizontal plane; the moved landing stays on the foot's estimated
+    // ground, as the swing's first one (a correction kept level aimed 3.6 cm above a 20 deg
+    // down-ramp per 10 cm forward: the foot searched for it while the CoM ran on downhill).
     Eigen::Vector3d delta = mpc_.foothold_m(f) - swing_[f].foothold_m() - c.total_m();
-    delta.z() = 0.0;
+    delta.z() = foot_ground_[f].gradient.dot(delta.head<2>());
     c.items[c.count++] = SwingCorrection{delta, g.swing_phase};
   }
 }

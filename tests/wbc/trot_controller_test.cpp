@@ -2,7 +2,8 @@
 // at the commanded speed, with the feet actually leaving the ground and the limits kept; a tick
 // that allocates nothing through lift-offs, touchdowns and replans; the chicken head (issue 10):
 // 3 s of trotting forward and back with the hand held at a world point by the arm's IK; blind on
-// stairs (issue 11): a riser hit restarts the swing over the riser, and later swings rise higher.
+// stairs (issue 11): a riser hit restarts the swing over the riser, and later swings rise higher;
+// a push on the ramp moves the swings' landings along the feet's estimated ground.
 #include <stdexcept>
 #include <string>
 
@@ -299,6 +300,57 @@ TEST(TrotControllerTest, AStopOnTheStairsKeepsTheirSwingsRaisedForTheNextStart) 
   EXPECT_FALSE(fell);
   EXPECT_GT(restart_apex_min_m, 0.135);
   EXPECT_LT(restart_apex_min_m, 1.0);  // and there were such swings
+}
+
+TEST(TrotControllerTest, APushOnTheRampMovesTheSwingsLandingsAlongTheFeetsGround) {
+  // Trot up the 20 degree ramp and push the trunk from behind: the MPC replans mid-step and
+  // steers the swing feet to their new footholds. Each such move of a landing keeps it on the
+  // foot's estimated ground (its rise along the foot's gradient), as the swing's first landing
+  // is: a level move aimed a foot moved 10 cm up the ramp 3.6 cm into it (and down one, 3.6 cm
+  // above it, where the foot then searched while the CoM ran on).
+  sim::Simulation sim(kModels + "/scenes/slope20.xml", sim::SimConfig{});
+  model::VectorQ q0 = robot().standPose();
+  q0[0] = 0.4;
+  sim.reset(q0, model::VectorV::Zero());
+  sim.addPush(sim::Push{"trunk", Eigen::Vector3d(120.0, 0.0, 0.0), 4.5, 0.1});
+  TrotController controller(robot(), TrotConfig{});
+  controller.reset(sim.state());
+  control::JointCommand command;
+  control::OperatorCommand op;
+  op.mode = control::Mode::LocoManipulation;
+  op.base_velocity = Eigen::Vector3d(0.3, 0.0, 0.0);
+  std::array<bool, control::kNumFeet> was_swing{};
+  std::array<Eigen::Vector3d, control::kNumFeet> last_target;
+  last_target.fill(Eigen::Vector3d::Zero());
+  int moves_on_the_ramp = 0;
+  double off_ground_max_m = 0.0;
+  bool fell = false;
+  while (sim.time_s() < 5.5 - 1e-9) {
+    controller.compute(sim.state(), op, command);
+    const control::TrackingDiagnostics& d = *controller.tracking();
+    for (int f = 0; f < control::kNumFeet; ++f) {
+      const bool swing = !d.stance[f];
+      if (swing && was_swing[f]) {
+        const Eigen::Vector3d move = d.foothold_m[f] - last_target[f];
+        const Eigen::Vector3d& n = d.ground_normal[f];
+        const Eigen::Vector2d gradient = -n.head<2>() / n.z();
+        if (move.head<2>().norm() > 0.005 && gradient.norm() > 0.3) {
+          ++moves_on_the_ramp;
+          off_ground_max_m =
+              std::max(off_ground_max_m, std::abs(move.z() - gradient.dot(move.head<2>())));
+        }
+      }
+      was_swing[f] = swing;
+      last_target[f] = d.foothold_m[f];
+    }
+    if (!sim.stepControlPeriod(command)) {
+      fell = true;
+      break;
+    }
+  }
+  EXPECT_FALSE(fell);
+  EXPECT_GE(moves_on_the_ramp, 2);  // the push moved landings of feet standing on the ramp
+  EXPECT_LT(off_ground_max_m, 1e-6);
 }
 
 TEST(TrotControllerTest, RefusesASwingCorrectionThatWouldEndPastTheHorizontalMove) {

@@ -332,7 +332,7 @@ class TrotStack final : public TaskStack {
   std::array<PointReference, control::kNumFeet> foot_ref_{};
   // A swing foot's steering toward a foothold replanned in flight: added to its trajectory.
   struct SwingCorrection {
-    Eigen::Vector3d delta_m = Eigen::Vector3d::Zero();  // horizontal, at touchdown
+    Eigen::Vector3d delta_m = Eigen::Vector3d::Zero();  // at touchdown, along the foot's ground
     double phase0 = 0.0;                                // the swing phase it started at
   };
   static constexpr int kMaxSwingCorrections = 3;
