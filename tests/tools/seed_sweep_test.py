@@ -1,7 +1,8 @@
 """tools/seed_sweep over a short random-operator scenario: every seed runs with its own --seed
 (the metrics each run writes record it, and the random operator's motion differs between them),
-the summary counts the seeds that met their expectations and names what the others missed, and a
-bad input stops the sweep with an error that names it."""
+the summary counts the seeds that met their expectations and names what the others missed, gives
+how far trotting runs got beside the count, and a bad input stops the sweep with an error that
+names it."""
 import importlib.machinery
 import importlib.util
 import json
@@ -45,6 +46,24 @@ expect:
 """
 
 
+# 2 s of a random operator's base speeds, trotting: runs whose metrics have progress_x_m.
+TROTTING = """format_version: 1
+name: trot_probe
+description: a short random trotting operator for the seed_sweep test
+scene: flat
+duration_s: 2.0
+initial: {mode: locomanipulation}
+controller: {type: wbc}
+timeline:
+  - at_s: 0.2
+    for_s: 1.8
+    random_teleop: {seed: 1, max_linear_m_s: 0.0, max_angular_rad_s: 0.0, hold_s: [0.3, 0.6],
+                    base_vx_m_s: [0.0, 0.3]}
+expect:
+  fell: false
+"""
+
+
 def load_tool():
     loader = importlib.machinery.SourceFileLoader("seed_sweep_tool", SEED_SWEEP)
     spec = importlib.util.spec_from_loader(loader.name, loader)
@@ -81,6 +100,8 @@ class SeedSweepTest(unittest.TestCase):
         self.assertAlmostEqual(low, 3.0 / (3.0 + 1.96**2), places=12)
         self.assertEqual(high, 1.0)
         self.assertEqual(summary["falls"], {})
+        self.assertNotIn("progress_x_m", summary)  # manipulation runs have no progress metric
+        self.assertNotIn("progress along x", proc.stdout)
         self.assertIn("probe: 3 of 3 seeds met every expectation (100 %, 95 % interval 44-100 %)",
                       proc.stdout)
         errors = []
@@ -91,6 +112,34 @@ class SeedSweepTest(unittest.TestCase):
             errors.append(metrics["ee_pos_err_rms_m"])
         # The seed reached the random operator: the hand's motion, and its tracking, differ.
         self.assertEqual(len(set(errors)), 3, errors)
+
+    def test_progress_is_summarised_beside_the_count(self):
+        # Falls alone reward standing still; the sweep gives how far the runs got, per seed and
+        # as quartiles (checked against the standard library's inclusive quantiles).
+        import statistics
+        d = temp_dir(self)
+        path = os.path.join(d, "trot.yaml")
+        with open(path, "w") as f:
+            f.write(TROTTING)
+        out = os.path.join(d, "out")
+        proc = sweep(path, out, "--seeds", "0-4")
+        self.assertIn(proc.returncode, (0, 1), proc.stdout + proc.stderr)
+        with open(os.path.join(out, "summary.json")) as f:
+            summary = json.load(f)
+        progress = {}
+        for seed in range(5):
+            with open(os.path.join(out, f"seed_{seed}.json")) as f:
+                progress[str(seed)] = json.load(f)["progress_x_m"]
+        self.assertEqual(summary["progress_x_m"], progress)
+        self.assertGreater(max(progress.values()), 0.05)  # the operator's speeds moved the base
+        expected = statistics.quantiles(progress.values(), n=4, method="inclusive")
+        for got, want in zip(summary["progress_x_m_quartiles"], expected):
+            self.assertAlmostEqual(got, want, places=12)
+        self.assertEqual(len(summary["progress_x_m_quartiles"]), 3)
+        self.assertIn(f"progress along x (the base's furthest) over 5 seeds: least "
+                      f"{min(progress.values()):.2f} m, quartiles {expected[0]:.2f} / "
+                      f"{expected[1]:.2f} / {expected[2]:.2f} m, most "
+                      f"{max(progress.values()):.2f} m", proc.stdout)
 
     def test_missed_expectations_are_named_per_seed(self):
         d = temp_dir(self)
