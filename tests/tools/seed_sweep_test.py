@@ -7,6 +7,7 @@ import importlib.machinery
 import importlib.util
 import json
 import os
+import statistics
 import unittest
 
 from tool_support import CLI, SOURCE_DIR, run, temp_dir
@@ -116,7 +117,6 @@ class SeedSweepTest(unittest.TestCase):
     def test_progress_is_summarised_beside_the_count(self):
         # Falls alone reward standing still; the sweep gives how far the runs got, per seed and
         # as quartiles (checked against the standard library's inclusive quantiles).
-        import statistics
         d = temp_dir(self)
         path = os.path.join(d, "trot.yaml")
         with open(path, "w") as f:

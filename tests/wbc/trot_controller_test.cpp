@@ -23,6 +23,14 @@ const model::RobotModel& robot() {
   return model;
 }
 
+// The operator trotting forward at vx_m_s in loco-manipulation mode.
+control::OperatorCommand trottingForward(double vx_m_s) {
+  control::OperatorCommand op;
+  op.mode = control::Mode::LocoManipulation;
+  op.base_velocity = Eigen::Vector3d(vx_m_s, 0.0, 0.0);
+  return op;
+}
+
 // The controller refuses `config` with an error naming TrotConfig.<field> and the value it got.
 void expectRefusedNaming(const TrotConfig& config, const std::string& field,
                          const std::string& got) {
@@ -42,9 +50,7 @@ TEST(TrotControllerTest, TrotsForwardThreeSecondsAtTheCommandedSpeed) {
   TrotController controller(robot(), TrotConfig{});
   controller.reset(sim.state());
   control::JointCommand command;
-  control::OperatorCommand op;
-  op.mode = control::Mode::LocoManipulation;
-  op.base_velocity = Eigen::Vector3d(0.3, 0.0, 0.0);
+  control::OperatorCommand op = trottingForward(0.3);
   const double x0 = sim.state().q[0];
   double x_at_1s = 0.0, max_foot_z = 0.0;
   bool saw_two_feet = false;
@@ -99,8 +105,7 @@ WalkAroundTheHand walkAroundTheHand(control::ArmTarget target) {
   Eigen::Vector3d hand0 = Eigen::Vector3d::Zero();
   Eigen::Vector2d base0 = Eigen::Vector2d::Zero();
   control::JointCommand command;
-  control::OperatorCommand op;
-  op.mode = control::Mode::LocoManipulation;
+  control::OperatorCommand op = trottingForward(0.0);
   op.arm_target = target;
   WalkAroundTheHand out;
   while (sim.time_s() < 3.0 - 1e-9) {
@@ -167,9 +172,7 @@ StepUp trotUpTheFirstStep(const TrotConfig& config) {
   TrotController controller(robot(), config);
   controller.reset(sim.state());
   control::JointCommand command;
-  control::OperatorCommand op;
-  op.mode = control::Mode::LocoManipulation;
-  op.base_velocity = Eigen::Vector3d(0.2, 0.0, 0.0);
+  control::OperatorCommand op = trottingForward(0.2);
   StepUp out;
   std::array<double, control::kNumFeet> liftoff_z{}, apex_z{};
   std::array<bool, control::kNumFeet> was_stance{true, true, true, true};
@@ -268,8 +271,7 @@ TEST(TrotControllerTest, AStopOnTheStairsKeepsTheirSwingsRaisedForTheNextStart) 
   TrotController controller(robot(), config);
   controller.reset(sim.state());
   control::JointCommand command;
-  control::OperatorCommand op;
-  op.mode = control::Mode::LocoManipulation;
+  control::OperatorCommand op = trottingForward(0.0);
   const double restart_s = 6.5;
   std::array<bool, control::kNumFeet> was_stance{true, true, true, true};
   std::array<double, control::kNumFeet> liftoff_z{}, apex_z{};
@@ -316,9 +318,7 @@ TEST(TrotControllerTest, APushOnTheRampMovesTheSwingsLandingsAlongTheFeetsGround
   TrotController controller(robot(), TrotConfig{});
   controller.reset(sim.state());
   control::JointCommand command;
-  control::OperatorCommand op;
-  op.mode = control::Mode::LocoManipulation;
-  op.base_velocity = Eigen::Vector3d(0.3, 0.0, 0.0);
+  control::OperatorCommand op = trottingForward(0.3);
   std::array<bool, control::kNumFeet> was_swing{};
   std::array<Eigen::Vector3d, control::kNumFeet> last_target;
   last_target.fill(Eigen::Vector3d::Zero());
