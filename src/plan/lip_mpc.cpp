@@ -20,6 +20,20 @@ Eigen::Matrix2d yawRotation(double yaw_rad) {
   return R;
 }
 
+// The line through a pair's two nominal feet (base frame, m); zero unless exactly two are set.
+Eigen::Vector2d pairLine(const std::array<Eigen::Vector2d, kNumFeet>& offsets_m,
+                         const std::array<bool, kNumFeet>& in_pair) {
+  std::array<int, 2> feet{};
+  int count = 0;
+  for (int i = 0; i < kNumFeet; ++i) {
+    if (!in_pair[i]) continue;
+    if (count < 2) feet[count] = i;
+    ++count;
+  }
+  if (count != 2) return Eigen::Vector2d::Zero();
+  return offsets_m[feet[0]] - offsets_m[feet[1]];
+}
+
 }  // namespace
 
 bool fillContactsFromGait(const Gait& gait, LipMpcInput& input) {
@@ -51,12 +65,14 @@ LipMpc::LipMpc(const LipMpcParams& params) : params_(params) {
     detail::requireFinite(field + "].y", params.nominal_foot_offset_m[i].y());
   }
   detail::requirePositive("LipMpcParams.foot_reach_radius_m", params.foot_reach_radius_m);
+  detail::requireNonNegative("LipMpcParams.zmp_roll_max_m", params.zmp_roll_max_m);
 
   omega_ = std::sqrt(params.gravity_m_s2 / params.com_height_m);
   const double half = 0.5 * omega_ * params.step_duration_s;
   kappa_ = half / std::tanh(half);
   A_step_ = transitionA(params.step_duration_s);
   B_step_ = transitionB(params.step_duration_s);
+  F_step_ = transitionE(params.step_duration_s) - 0.5 * params.step_duration_s * B_step_;
 
   // Velocity at the end of step k (0-based: after decision k) from decision j <= k:
   // G(k, j) = e2' A^(k-j) B. D: the step differences z_k - z_{k-1} (z_{-1} = p_0 enters g, d).
@@ -94,6 +110,35 @@ Eigen::Vector2d LipMpc::transitionB(double t_s) const {
   return Eigen::Vector2d{1.0 - c, -omega_ * s};
 }
 
+Eigen::Vector2d LipMpc::transitionE(double t_s) const {
+  const double c = std::cosh(omega_ * t_s), s = std::sinh(omega_ * t_s);
+  return Eigen::Vector2d{t_s - s / omega_, 1.0 - c};
+}
+
+Eigen::Vector2d LipMpc::rollOnLine(const Eigen::Vector2d& u, const Eigen::Vector2d& v,
+                                   double fraction) const {
+  const double length = u.norm();
+  if (fraction == 0.0 || length < 1e-6) return Eigen::Vector2d::Zero();
+  const Eigen::Vector2d unit = u / length;
+  Eigen::Vector2d roll = fraction * unit.dot(v) * unit;
+  // Its reach from the step's middle, half a step either way.
+  const double reach_m = 0.5 * params_.step_duration_s * roll.norm();
+  if (reach_m > params_.zmp_roll_max_m) roll *= params_.zmp_roll_max_m / reach_m;
+  return roll;
+}
+
+Eigen::Vector2d LipMpc::currentStepState(int axis, double tau_s, double* zmp_m) const {
+  const double rolling_s = std::min(tau_s, roll0_s_);
+  const double p_start = zmp0_start_[axis], rate = roll0_[axis];
+  Eigen::Vector2d s = transitionA(rolling_s) * state_heading_[axis] +
+                      transitionB(rolling_s) * p_start + transitionE(rolling_s) * rate;
+  const double p = p_start + rate * rolling_s;
+  if (tau_s > rolling_s)
+    s = transitionA(tau_s - rolling_s) * s + transitionB(tau_s - rolling_s) * p;
+  *zmp_m = p;
+  return s;
+}
+
 void LipMpc::reset(double t_s, const Eigen::Vector3d& com_pos_m, double yaw_rad) {
   t_plan_ = t_s;
   yaw_plan_ = yaw_rad;
@@ -102,7 +147,10 @@ void LipMpc::reset(double t_s, const Eigen::Vector3d& com_pos_m, double yaw_rad)
   for (int a = 0; a < kAxes; ++a) {
     state_heading_[a] = Eigen::Vector2d{com_heading[a], 0.0};
     zmp_heading_[a].fill(com_heading[a]);
+    zmp0_start_[a] = com_heading[a];
+    roll0_[a] = 0.0;
   }
+  roll0_s_ = 0.0;
   const Eigen::Matrix2d R = yawRotation(yaw_rad);
   for (int i = 0; i < kNumFeet; ++i) {
     nominal_[i].head<2>() = com_pos_m.head<2>() + R * params_.nominal_foot_offset_m[i];
@@ -116,6 +164,8 @@ void LipMpc::reset(double t_s, const Eigen::Vector3d& com_pos_m, double yaw_rad)
 void LipMpc::holdPlan() {
   for (int a = 0; a < kAxes; ++a) {
     for (int k = 1; k <= kN; ++k) zmp_heading_[a][k] = zmp_heading_[a][0];
+    zmp0_start_[a] = zmp_heading_[a][0];
+    roll0_[a] = 0.0;
   }
   step_bound_active_ = false;
 }
@@ -124,7 +174,8 @@ qp::QpStatus LipMpc::replan(const LipMpcInput& in) {
   int stance_count = 0;
   Eigen::Vector3d stance_sum = Eigen::Vector3d::Zero();
   bool finite = std::isfinite(in.t_s) && in.com_pos_m.allFinite() && in.com_vel_m_s.allFinite() &&
-                std::isfinite(in.remaining_step_s) && in.command.allFinite();
+                std::isfinite(in.remaining_step_s) && in.command.allFinite() &&
+                in.zmp_roll >= 0.0 && in.zmp_roll <= 1.0;  // false for NaN too
   for (int i = 0; i < kNumFeet; ++i) {
     finite = finite && in.foot_pos_m[i].allFinite();
     if (in.stance[i]) {
@@ -143,9 +194,49 @@ qp::QpStatus LipMpc::replan(const LipMpcInput& in) {
   const Eigen::Vector2d p0 = R0.transpose() * stance_mid.head<2>();
   const Eigen::Vector2d com = R0.transpose() * in.com_pos_m.head<2>();
   const Eigen::Vector2d com_vel = R0.transpose() * in.com_vel_m_s.head<2>();
-  const Eigen::Matrix2d A_rem = transitionA(in.remaining_step_s);
-  const Eigen::Vector2d B_rem = transitionB(in.remaining_step_s);
+  const double tau_r = in.remaining_step_s;
+  const Eigen::Matrix2d A_rem = transitionA(tau_r);
+  const Eigen::Vector2d B_rem = transitionB(tau_r);
+  const Eigen::Vector2d E_rem = transitionE(tau_r);
   const double T = params_.step_duration_s;
+
+  // The ZMP's roll (LipMpcInput::zmp_roll): the current step's along its measured stance
+  // feet, the next steps' along the nominal lines of the landing pair (odd steps) and the
+  // carrying one (even), turned with the yaw at each step's middle.
+  Eigen::Vector2d line0 = Eigen::Vector2d::Zero();
+  if (stance_count == 2) {
+    std::array<int, 2> feet{};
+    int n = 0;
+    for (int i = 0; i < kNumFeet; ++i) {
+      if (in.stance[i]) feet[n++] = i;
+    }
+    line0 = R0.transpose() * (in.foot_pos_m[feet[0]] - in.foot_pos_m[feet[1]]).head<2>();
+  }
+  const Eigen::Vector2d line_next = pairLine(params_.nominal_foot_offset_m, in.lands_next);
+  const Eigen::Vector2d line_stay = pairLine(params_.nominal_foot_offset_m, in.stance);
+  const Eigen::Vector2d cmd = in.command.head<2>();
+  // The current step's roll ends at the step's end, half a step past its middle ZMP p_0; from
+  // the replan on it covers what is left of it (a step longer than T starts its roll later).
+  const double roll_fraction = in.zmp_roll;
+  const Eigen::Vector2d roll_nominal0 =
+      rollOnLine(line0, yawRotation(yaw_rate_ * 0.5 * tau_r) * cmd, roll_fraction);
+  const double before_mid_s = std::max(-0.5 * T, 0.5 * T - tau_r);
+  roll0_s_ = tau_r;
+  for (int a = 0; a < kAxes; ++a) {
+    zmp0_start_[a] = p0[a] + roll_nominal0[a] * before_mid_s;
+    roll0_[a] = tau_r > 1e-9 ? roll_nominal0[a] * (0.5 * T - before_mid_s) / tau_r : 0.0;
+  }
+  std::array<Eigen::Vector2d, kN> roll{}, target{};
+  for (int k = 0; k < kN; ++k) {
+    const Eigen::Matrix2d R_mid = yawRotation(yaw_rate_ * (tau_r + (k + 0.5) * T));
+    roll[k] = rollOnLine(R_mid * (k % 2 == 0 ? line_next : line_stay), R_mid * cmd, roll_fraction);
+    // The command in the heading frame at the end of step k+1 (it turns with the yaw rate).
+    const Eigen::Matrix2d R_end = yawRotation(yaw_rate_ * (tau_r + (k + 1) * T));
+    const Eigen::Vector2d v_k = R_end * cmd;
+    const Eigen::Vector2d roll_mean = 0.5 * (rollOnLine(R_end * line_next, v_k, roll_fraction) +
+                                             rollOnLine(R_end * line_stay, v_k, roll_fraction));
+    target[k] = kappa_ * v_k + (1.0 - kappa_) * roll_mean;
+  }
 
   qp::QpStatus status = qp::QpStatus::Solved;
   step_bound_active_ = false;
@@ -154,15 +245,13 @@ qp::QpStatus LipMpc::replan(const LipMpcInput& in) {
     zmp_heading_[a][0] = p0[a];
   }
   for (int a = 0; a < kAxes && status == qp::QpStatus::Solved; ++a) {
-    // Free response: the state at the end of the current step, then A^(k+1) of it.
-    Eigen::Vector2d free = A_rem * state_heading_[a] + B_rem * p0[a];
+    // Free response: the state at the end of the current step, then A^(k+1) of it, with each
+    // step's roll.
+    Eigen::Vector2d free = A_rem * state_heading_[a] + B_rem * zmp0_start_[a] + E_rem * roll0_[a];
     g_.setZero();
     for (int k = 0; k < kN; ++k) {
-      free = A_step_ * free;
-      // The command in the heading frame at the end of step k+1 (it turns with the yaw rate).
-      const double yaw_k = yaw_rate_ * (in.remaining_step_s + (k + 1) * T);
-      const Eigen::Vector2d v_k = yawRotation(yaw_k) * in.command.head<2>();
-      const double residual = free(1) - kappa_ * v_k[a];
+      free = A_step_ * free + F_step_ * roll[k][a];
+      const double residual = free(1) - target[k][a];
       // g = 2 Q G' (h - kappa v) - 2 R D' e p0, accumulated row by row of G.
       for (int j = 0; j <= k; ++j) g_(j) += 2.0 * params_.velocity_weight * G_(k, j) * residual;
     }
@@ -187,9 +276,13 @@ qp::QpStatus LipMpc::replan(const LipMpcInput& in) {
   Eigen::Vector2d zmp1_heading, com_mid_heading;
   const Eigen::Matrix2d A_half = transitionA(0.5 * T);
   const Eigen::Vector2d B_half = transitionB(0.5 * T);
+  const Eigen::Vector2d E_half = transitionE(0.5 * T);
   for (int a = 0; a < kAxes; ++a) {
-    const Eigen::Vector2d end_of_current = A_rem * state_heading_[a] + B_rem * p0[a];
-    const Eigen::Vector2d mid = A_half * end_of_current + B_half * zmp_heading_[a][1];
+    const Eigen::Vector2d end_of_current =
+        A_rem * state_heading_[a] + B_rem * zmp0_start_[a] + E_rem * roll0_[a];
+    const Eigen::Vector2d mid = A_half * end_of_current +
+                                B_half * (zmp_heading_[a][1] - 0.5 * T * roll[0][a]) +
+                                E_half * roll[0][a];
     com_mid_heading[a] = mid(0);
     zmp1_heading[a] = zmp_heading_[a][1];
   }
@@ -229,15 +322,13 @@ qp::QpStatus LipMpc::replan(const LipMpcInput& in) {
 
 ComReference LipMpc::comReference(double t_s) const {
   const double tau = std::max(0.0, t_s - t_plan_);
-  const Eigen::Matrix2d A = transitionA(tau);
-  const Eigen::Vector2d B = transitionB(tau);
   Eigen::Vector2d pos, vel, acc;
   for (int a = 0; a < kAxes; ++a) {
-    const double p0 = zmp_heading_[a][0];
-    const Eigen::Vector2d s = A * state_heading_[a] + B * p0;
+    double zmp = 0.0;
+    const Eigen::Vector2d s = currentStepState(a, tau, &zmp);
     pos[a] = s(0);
     vel[a] = s(1);
-    acc[a] = omega_ * omega_ * (s(0) - p0);
+    acc[a] = omega_ * omega_ * (s(0) - zmp);
   }
   const Eigen::Matrix2d R0 = yawRotation(yaw_plan_);
   ComReference out;
@@ -246,6 +337,12 @@ ComReference LipMpc::comReference(double t_s) const {
   out.vel_m_s.head<2>() = R0 * vel;
   out.acc_m_s2.head<2>() = R0 * acc;
   return out;
+}
+
+Eigen::Vector2d LipMpc::zmpAt_m(double t_s) const {
+  const double rolling_s = std::min(std::max(0.0, t_s - t_plan_), roll0_s_);
+  return yawRotation(yaw_plan_) * Eigen::Vector2d{zmp0_start_[0] + roll0_[0] * rolling_s,
+                                                  zmp0_start_[1] + roll0_[1] * rolling_s};
 }
 
 Eigen::Vector2d LipMpc::zmp_m(int k) const {

@@ -37,6 +37,27 @@ Eigen::Vector2d integrateLip(Eigen::Vector2d s, double p, double t_s, double ome
   return s;
 }
 
+// The same with the ZMP rolling, p(t) = p_start + rate t; lead_max_m (if given) gets the largest
+// |x - p(t)| met along the way.
+Eigen::Vector2d integrateLipRolling(Eigen::Vector2d s, double p_start, double rate, double t_s,
+                                    double omega, double* lead_max_m = nullptr) {
+  const int steps = std::max(1, static_cast<int>(std::ceil(t_s / kRk4Step_s)));
+  const double h = t_s / steps;
+  auto f = [&](const Eigen::Vector2d& y, double t) {
+    return Eigen::Vector2d{y(1), omega * omega * (y(0) - p_start - rate * t)};
+  };
+  for (int i = 0; i < steps; ++i) {
+    const double t = i * h;
+    const Eigen::Vector2d k1 = f(s, t), k2 = f(s + 0.5 * h * k1, t + 0.5 * h),
+                          k3 = f(s + 0.5 * h * k2, t + 0.5 * h), k4 = f(s + h * k3, t + h);
+    s += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    if (lead_max_m != nullptr) {
+      *lead_max_m = std::max(*lead_max_m, std::abs(s(0) - p_start - rate * (t + h)));
+    }
+  }
+  return s;
+}
+
 Eigen::Matrix2d rot(double yaw) {
   Eigen::Matrix2d R;
   R << std::cos(yaw), -std::sin(yaw), std::sin(yaw), std::cos(yaw);
@@ -233,9 +254,14 @@ struct Walk {
   std::vector<Eigen::Vector2d> com_at_touchdown;
   double max_foothold_reach_excess_m = 0.0;
   double max_step_bound_excess_m = 0.0;
+  double max_lead_x_late_m = 0.0;    // |x - p(t)| along x, over the second half of the walk
+  double max_zmp_path_err_m = 0.0;   // zmpAt_m against the rolling ZMP the test derives
+  double max_reference_err_m = 0.0;  // comReference against the simulated CoM, mid-step
 };
 
-Walk walk(const LipMpcParams& p, const Eigen::Vector3d& command, int steps) {
+// With roll > 0 the ZMP rolls (LipMpcInput::zmp_roll) as the test derives it on its own: along
+// the stance feet's line, at roll (u . v) u, through their midpoint at mid-step.
+Walk walk(const LipMpcParams& p, const Eigen::Vector3d& command, int steps, double roll = 0.0) {
   LipMpc mpc(p);
   const double w = omegaOf(p), T = p.step_duration_s;
   mpc.reset(0.0, Eigen::Vector3d::Zero(), 0.0);
@@ -255,8 +281,21 @@ Walk walk(const LipMpcParams& p, const Eigen::Vector3d& command, int steps) {
     for (int i = 0; i < kNumFeet; ++i) in.lands_next[i] = !stance[i];
     in.remaining_step_s = T;
     in.command = command;
+    in.zmp_roll = roll;
     EXPECT_EQ(mpc.replan(in), qp::QpStatus::Solved);
     const Eigen::Vector2d p0 = mpc.zmp_m(0);
+    Eigen::Vector2d line = Eigen::Vector2d::Zero();
+    for (int i = 0; i < kNumFeet; ++i) {
+      if (stance[i])
+        line = line.isZero() ? feet[i].head<2>() : Eigen::Vector2d(line - feet[i].head<2>());
+    }
+    const Eigen::Vector2d u = line.normalized();
+    const Eigen::Vector2d rate = roll * u.dot(command.head<2>()) * u;
+    const Eigen::Vector2d p_start = p0 - 0.5 * T * rate;
+    for (double tau : {0.0, 0.1, T}) {
+      out.max_zmp_path_err_m =
+          std::max(out.max_zmp_path_err_m, (mpc.zmpAt_m(t + tau) - (p_start + rate * tau)).norm());
+    }
     for (int i = 0; i < kNumFeet; ++i) {
       if (!in.lands_next[i]) continue;
       const double excess =
@@ -271,8 +310,18 @@ Walk walk(const LipMpcParams& p, const Eigen::Vector3d& command, int steps) {
     }
     // Through the step on the current stance pair.
     const Eigen::Vector2d start = x;
+    const ComReference mid_ref = mpc.comReference(t + 0.5 * T);
     for (int a = 0; a < 2; ++a) {
-      const Eigen::Vector2d s = integrateLip(Eigen::Vector2d{x[a], v[a]}, p0[a], T, w);
+      double lead_m = 0.0;
+      const Eigen::Vector2d half = integrateLipRolling(Eigen::Vector2d{x[a], v[a]}, p_start[a],
+                                                       rate[a], 0.5 * T, w, &lead_m);
+      out.max_reference_err_m =
+          std::max(out.max_reference_err_m, std::abs(mid_ref.pos_m[a] - half(0)));
+      const Eigen::Vector2d s =
+          integrateLipRolling(Eigen::Vector2d{x[a], v[a]}, p_start[a], rate[a], T, w, &lead_m);
+      if (a == 0 && step >= steps / 2) {
+        out.max_lead_x_late_m = std::max(out.max_lead_x_late_m, lead_m);
+      }
       x[a] = s(0);
       v[a] = s(1);
     }
@@ -305,6 +354,75 @@ TEST(LipMpc, ClosedLoopMeanVelocityConvergesToTheCommandNotTwiceIt) {
       EXPECT_LT((result.step_mean_vel[k] - cmd.head<2>()).norm(), 0.05 * cmd.head<2>().norm());
     }
     EXPECT_LE(result.max_foothold_reach_excess_m, 1e-12);
+  }
+}
+
+TEST(LipMpc, ARollingZmpFollowsTheLipAndTheMeanVelocityStillConvergesToTheCommand) {
+  const LipMpcParams p;
+  for (double roll : {0.5, 1.0}) {
+    for (const Eigen::Vector3d& cmd :
+         {Eigen::Vector3d{0.3, 0.0, 0.0}, Eigen::Vector3d{-0.2, 0.15, 0.0},
+          Eigen::Vector3d{0.0, -0.2, 0.0}}) {
+      const Walk result = walk(p, cmd, 40, roll);
+      // The plan's ZMP path and CoM reference are the pendulum on the rolling ZMP.
+      EXPECT_LT(result.max_zmp_path_err_m, 1e-12) << "roll " << roll;
+      EXPECT_LT(result.max_reference_err_m, 1e-9) << "roll " << roll;
+      // The end-of-step targets kappa v + (1 - kappa) r_mean: each stride's (two steps') mean
+      // speed is the command's. Single steps alternate about it across the roll's line: the
+      // diagonals roll opposite ways across the heading, and the CoM sways with them.
+      for (int k = 30; k < 40; k += 2) {
+        const Eigen::Vector2d stride =
+            0.5 * (result.step_mean_vel[k] + result.step_mean_vel[k + 1]);
+        EXPECT_LT((stride - cmd.head<2>()).norm(), 0.03 * cmd.head<2>().norm())
+            << "roll " << roll << " cmd " << cmd.transpose() << " steps " << k << ", " << k + 1;
+      }
+      EXPECT_LE(result.max_foothold_reach_excess_m, 1e-12);
+    }
+  }
+}
+
+TEST(LipMpc, AReplanMidStepRollsTheRestOfTheStepAndThenHoldsTheZmp) {
+  // A replan 0.1 s before the step's end picks the roll up where a full step's would be, and a
+  // step that runs long (a gait waiting for a late foot) keeps the ZMP where its roll ended.
+  const LipMpcParams p;
+  LipMpc mpc(p);
+  LipMpcInput in =
+      touchdownInput(p, {0.01, 0.0}, {0.3, 0.0}, {0.0, 0.0}, Eigen::Vector3d{0.3, 0.0, 0.0});
+  in.t_s = 2.0;
+  in.remaining_step_s = 0.1;
+  in.zmp_roll = 1.0;
+  ASSERT_EQ(mpc.replan(in), qp::QpStatus::Solved);
+  const double T = p.step_duration_s;
+  const Eigen::Vector2d u =
+      (p.nominal_foot_offset_m[kFL] - p.nominal_foot_offset_m[kHR]).normalized();
+  const Eigen::Vector2d rate = u.dot(Eigen::Vector2d{0.3, 0.0}) * u;
+  EXPECT_LT((mpc.zmpAt_m(2.0) - rate * (0.5 * T - 0.1)).norm(), 1e-12);
+  EXPECT_LT((mpc.zmpAt_m(2.05) - rate * (0.5 * T - 0.05)).norm(), 1e-12);
+  EXPECT_LT((mpc.zmpAt_m(2.1) - rate * (0.5 * T)).norm(), 1e-12);
+  EXPECT_LT((mpc.zmpAt_m(2.3) - rate * (0.5 * T)).norm(), 1e-12);
+  // Past the roll the reference is the pendulum on the held ZMP, continuous through the end.
+  const double w = omegaOf(p);
+  const ComReference at_end = mpc.comReference(2.1), later = mpc.comReference(2.2);
+  const double held = rate.x() * 0.5 * T;
+  const Eigen::Vector2d s =
+      integrateLip(Eigen::Vector2d{at_end.pos_m.x(), at_end.vel_m_s.x()}, held, 0.1, w);
+  EXPECT_NEAR(later.pos_m.x(), s(0), 1e-10);
+  EXPECT_NEAR(later.vel_m_s.x(), s(1), 1e-10);
+  EXPECT_NEAR(later.acc_m_s2.x(), w * w * (s(0) - held), 1e-9);
+}
+
+TEST(LipMpc, ARollingZmpShrinksTheCoMsLeadOverItByTheLinesShare) {
+  // Walking forward, a fixed ZMP has the CoM sweep from v T / 2 behind it to v T / 2 ahead; a
+  // ZMP rolling at roll u_x^2 v along the diagonal leaves (1 - roll u_x^2) of that sweep.
+  const LipMpcParams p;
+  const double v = 0.4, T = p.step_duration_s;
+  const Eigen::Vector2d diagonal = p.nominal_foot_offset_m[kFL] - p.nominal_foot_offset_m[kHR];
+  const double ux2 = std::pow(diagonal.normalized().x(), 2);
+  const double fixed_lead_m = walk(p, Eigen::Vector3d{v, 0.0, 0.0}, 40).max_lead_x_late_m;
+  EXPECT_NEAR(fixed_lead_m, 0.5 * v * T, 0.1 * 0.5 * v * T);
+  for (double roll : {0.5, 1.0}) {
+    const double lead_m = walk(p, Eigen::Vector3d{v, 0.0, 0.0}, 40, roll).max_lead_x_late_m;
+    EXPECT_NEAR(lead_m, (1.0 - roll * ux2) * fixed_lead_m, 0.1 * fixed_lead_m) << "roll " << roll;
   }
 }
 
@@ -427,6 +545,11 @@ TEST(LipMpc, RejectsInvalidInputAndKeepsThePlan) {
   bad = in;
   bad.remaining_step_s = -0.1;
   EXPECT_EQ(mpc.replan(bad), qp::QpStatus::InvalidInput);
+  for (double roll : {-0.1, 1.5, std::numeric_limits<double>::quiet_NaN()}) {
+    bad = in;
+    bad.zmp_roll = roll;
+    EXPECT_EQ(mpc.replan(bad), qp::QpStatus::InvalidInput) << "zmp_roll " << roll;
+  }
   EXPECT_LT((mpc.zmp_m(1) - planned).norm(), 1e-15);
 }
 

@@ -17,7 +17,20 @@
 // of the periodic LIP walk, so that the CoM's mean speed (what the operator commands) tracks v,
 // not its end-of-step peak. In 1/2 z'Hz + g'z form: H = 2 (Q G'G + R D'D), g = 2 Q G'(h - kappa v)
 // - 2 R D' e p_0 (the 2 on both, or the optimum tracks twice the command). Solved with
-// qp::DenseQpSolver. See docs/planning.md.
+// qp::DenseQpSolver.
+//
+// The ZMP may roll within each step (LipMpcInput::zmp_roll > 0): along its pair's support line u,
+// at r_k = zmp_roll u u' v_k, through p_k at the step's middle. The LIP in e = x - p(t) is the same
+// pendulum (p'' = 0), so over t with the ZMP at p_s + r t the state is A(t) s + B(t) p_s + E(t) r,
+// E(t) = [t - sinh(wt)/w; 1 - cosh wt]: the decisions keep their G, and the roll adds a known term
+// to the free response. A rolling centre of pressure is what lets a trot brake down a ramp: with
+// a fixed ZMP a step sweeps the CoM v T past it, and the half of the step behind it asks the feet
+// to lean uphill, which a 20 deg ramp's cones at mu 0.45 allow by only 4.2 deg (h tan 4.2 deg =
+// 3.3 cm; above about 0.26 m/s no step could hold its speed). Rolling at the command's projection
+// onto the diagonal leaves (1 - u_x^2) = 26 % of that sweep. The end-of-step velocity target
+// becomes kappa v + (1 - kappa) r_mean, r_mean the roll averaged over the two pairs (the
+// alternating part of the roll is even about each touchdown and adds no end-of-step speed).
+// See docs/planning.md.
 #include <array>
 #include <limits>
 
@@ -52,6 +65,9 @@ struct LipMpcParams {
   // A foothold is kept within this horizontal distance of the foot's nominal position under its
   // hip at the middle of the stance it lands for (m). See docs/planning.md for the margin.
   double foot_reach_radius_m = 0.15;
+  // The roll's reach from the step's middle ZMP, at most (m): well inside the half diagonal
+  // (0.28 m at the nominal stance), so the centre of pressure stays between the feet.
+  double zmp_roll_max_m = 0.1;
 };
 
 // The measured state and the command at a replan (a touchdown).
@@ -69,6 +85,9 @@ struct LipMpcInput {
   // from the commanded yaw rates of its replans. A caller that shapes the yaw rate between
   // replans passes its own reference, so the footholds turn with the body's.
   double heading_yaw_rad = std::numeric_limits<double>::quiet_NaN();
+  // The ZMP's roll along each stance pair's line within its step, as a fraction of the command's
+  // projection onto that line, in [0, 1] (0: one fixed ZMP per step, the classic step-to-step LIP).
+  double zmp_roll = 0.0;
 };
 
 // CoM reference for the WBC's momentum task, world frame.
@@ -104,8 +123,12 @@ class LipMpc {
   // closed form; height constant (com_height_m above z = 0).
   ComReference comReference(double t_s) const;
 
-  // ZMP of step k (0: current, 1..N: planned), world x, y (m).
+  // ZMP of step k (0: current, 1..N: planned) at its middle, world x, y (m).
   Eigen::Vector2d zmp_m(int k) const;
+  // The ZMP of the current plan at t_s (>= the last replan), rolling with the step: world x, y (m).
+  Eigen::Vector2d zmpAt_m(double t_s) const;
+  // The current step's roll rate in the heading frame of the last replan (m/s, axis 0: x, 1: y).
+  double zmpRollHeading_m_s(int axis) const { return roll0_[axis]; }
   // The same in the heading frame of the last replan (the QP's variables).
   double plannedZmpHeading_m(int axis, int k) const { return zmp_heading_[axis][k]; }
   // Foothold for step 1 of a foot in lands_next (world, m); other feet: their measured position.
@@ -131,15 +154,24 @@ class LipMpc {
   // The LIP's transition over t seconds with a constant ZMP (A(t), B(t) above).
   Eigen::Matrix2d transitionA(double t_s) const;
   Eigen::Vector2d transitionB(double t_s) const;
+  // The state's response to a ZMP moving at 1 m/s from 0 over t seconds (E(t) above).
+  Eigen::Vector2d transitionE(double t_s) const;
 
  private:
   void holdPlan();
+  // The roll of a step on the support line u (heading frame, any length) at command v (m/s).
+  Eigen::Vector2d rollOnLine(const Eigen::Vector2d& u, const Eigen::Vector2d& v,
+                             double fraction) const;
+  // The current step's state at tau after the replan, and its ZMP then (heading frame, axis a).
+  Eigen::Vector2d currentStepState(int axis, double tau_s, double* zmp_m) const;
 
   LipMpcParams params_;
   double omega_ = 0.0;
   double kappa_ = 1.0;
   Eigen::Matrix2d A_step_ = Eigen::Matrix2d::Identity();
   Eigen::Vector2d B_step_ = Eigen::Vector2d::Zero();
+  // A full step's response to its roll, with the decision at its middle: E(T) - B(T) T / 2.
+  Eigen::Vector2d F_step_ = Eigen::Vector2d::Zero();
 
   // QP data, sized at construction: H (N x N) is the same for both axes and every replan.
   qp::DenseQpSolver solver_;
@@ -151,7 +183,11 @@ class LipMpc {
   double yaw_plan_ = 0.0;
   double yaw_rate_ = 0.0;
   std::array<Eigen::Vector2d, 2> state_heading_{};  // measured [x, xd] per axis at t_plan
-  std::array<std::array<double, kMpcHorizonSteps + 1>, 2> zmp_heading_{};
+  std::array<std::array<double, kMpcHorizonSteps + 1>, 2> zmp_heading_{};  // at steps' middles
+  // The current step's ZMP: from zmp0_start_ at the replan rolling at roll0_ for roll0_s_, then
+  // held (a gait that waits for a late foot keeps its centre of pressure where the roll ended).
+  std::array<double, 2> zmp0_start_{}, roll0_{};
+  double roll0_s_ = 0.0;
   std::array<Eigen::Vector3d, kNumFeet> foothold_{};
   std::array<Eigen::Vector3d, kNumFeet> nominal_{};
   std::array<bool, kNumFeet> clamped_{};
