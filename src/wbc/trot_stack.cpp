@@ -216,6 +216,7 @@ void TrotStack::replan(const model::RobotDynamics& dyn) {
   const bool commanded = command_.squaredNorm() > 0.0;
   mpc_in_.command = commanded ? Eigen::Vector3d(command_ + velocity_bias_) : command_;
   mpc_in_.heading_yaw_rad = yaw_ref_rad_;
+  mpc_in_.zmp_roll = config_.zmp_roll;
   mpc_.replan(mpc_in_);  // on a failed QP the MPC holds its ZMP (no stepping on): still safe
   have_plan_ = true;
   plan_t_s_ = t_s_;
@@ -759,7 +760,7 @@ void TrotStack::writeTracking(control::TrackingDiagnostics& t) const {
   t.com_pos_m = com_pos_m_;
   t.com_vel_m_s = com_vel_m_s_;
   t.yaw_ref_rad = yawOf(orientation_ref_.R);
-  t.zmp_m = mpc_.zmp_m(0);
+  t.zmp_m = mpc_.zmpAt_m(t_s_);
   t.ground_height_m = groundAt(base_pos_m_.head<2>());
   t.ground_rise_rad = groundRise_rad(yaw_ref_rad_);
   // The base's reference: the measured position (trotting tracks the CoM, not the base's
