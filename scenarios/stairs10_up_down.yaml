@@ -29,9 +29,7 @@ expect:
   nonfinite_state_ticks: {max: 0}
   stance_slip_max_m: {max: 0.08}
   torque_chatter_ticks: {max: 450}
-  # Shins on the treads' noses going down (1853 periods, docs/wbc.md "Stairs"): a guard, not a goal.
-  # The count is chaotic in the speed: at 0.18-0.25 m/s it reads 1304-1858 with the rolling ZMP,
-  # and read 1191-2317 before it (1334 at 0.2), so the guard sits above both spreads.
-  leg_terrain_contact_ticks: {max: 2400}
+  # Shins on the treads' noses going down (1505 periods, docs/wbc.md "Stairs"): a guard, not a goal.
+  leg_terrain_contact_ticks: {max: 1800}
   # Planned falls going down (121 ticks, docs/wbc.md "Stairs"): a guard, not a goal.
   planned_fall_ticks: {max: 200}

@@ -51,10 +51,14 @@ foreach(seed 1 2)
            COMMAND quadarm run ${PROJECT_SOURCE_DIR}/scenarios/locomanip_soak.yaml --headless
                    --duration 20 --seed ${seed})
 endforeach()
-# The slope's random operator (sweeps/, issue 11) in short: its first 10 s, up the ramp.
+# The slope's random operators (sweeps/, issue 11), without and with pushes, in short: their
+# first 10 s, up the ramp.
 foreach(seed 1 2)
   add_test(NAME sweep_slope20_random_10s_seed${seed}
            COMMAND quadarm run ${PROJECT_SOURCE_DIR}/sweeps/slope20_random.yaml --headless
+                   --duration 10 --seed ${seed})
+  add_test(NAME sweep_slope20_random_push_10s_seed${seed}
+           COMMAND quadarm run ${PROJECT_SOURCE_DIR}/sweeps/slope20_random_push.yaml --headless
                    --duration 10 --seed ${seed})
 endforeach()
 add_test(NAME scenario_manip_abuse_20s

@@ -71,17 +71,16 @@ struct TrotConfig : CoreConfig {
     p.foot_reach_radius_m = 0.2;
     return p;
   }();
-  // The ZMP rolls along each stance diagonal within its step (plan/lip_mpc.h) at this fraction of
-  // the command's projection onto it: walking forward the CoM then sweeps 63 % of a fixed ZMP's
-  // +-v T / 2 about it, and the steps that brake down a ramp ask the feet to lean uphill that
-  // much less. The random operator on the slope (tools/seed_sweep sweeps/slope20_random.yaml)
-  // fell as often (19 of seeds 0-159 against 18; 5 of 160 at 0.1-0.3 m/s as before) but got
-  // further (progress quartiles 3.09 / 4.44 / 5.24 m on seeds 0-79 against 2.07 / 4.16 / 5.04),
-  // with no fall left on the way up; slope20's torque chatter went from 195 to 119 ticks and
-  // trot_flat's from 83 to 51. At the full projection (1.0) 17 of seeds 0-79 fell (8 at 0.5):
-  // the roll is centred on the step, so a braking step starts with its centre of pressure behind
-  // the feet's midpoint; at 0.7, 14. docs/wbc.md, "Blind terrain".
-  double zmp_roll = 0.5;
+  // The ZMP's roll along each stance diagonal within its step (plan/lip_mpc.h), as a fraction
+  // of the command's projection onto it: off. At 0.5 (walking forward the CoM then sweeps 63 % of
+  // a fixed ZMP's +-v T / 2 about it) the random operator on the slope fell as often as without
+  // (19 of 160 seeds against 18; 5 of 160 at 0.1-0.3 m/s both) and got further (progress
+  // quartiles 3.09 / 4.44 / 5.24 m on seeds 0-79 against 2.07 / 4.16 / 5.04), with less torque
+  // chatter (slope20 119 ticks against 195, trot_flat 51 against 83); but with 80 N pushes every
+  // 4-10 s added it fell in 40 of 180 seeds against 24. Scaled down as the CoM's velocity leaves
+  // the command (to 0 at 0.2 m/s off): 22 of 160 and 20 of 180. At 1.0: 17 of seeds 0-79 fell
+  // (8 at 0.5). docs/wbc.md, "Blind terrain".
+  double zmp_roll = 0.0;
   bool com_height_from_stand = true;  // h = the CoM height above the feet at the model's stand pose
   // Lands exactly at the foothold (the stance feet's contact height): aiming below it pressed a
   // foot into the ground before its scheduled touchdown, with a force the controller did not
