@@ -100,6 +100,9 @@ TrotStack::TrotStack(const model::RobotModel& model, const TrotConfig& config)
   require(config_.step_slope_min_rad > 0.0 && config_.step_slope_min_rad < 1.5,
           "step_slope_min_rad", "in (0, 1.5) rad", config_.step_slope_min_rad);
   require(config_.stepped_memory_s >= 0.0, "stepped_memory_s", ">= 0 s", config_.stepped_memory_s);
+  // LipMpcInput's range: outside it every replan would be refused and the plan kept.
+  require(config_.zmp_roll >= 0.0 && config_.zmp_roll <= 1.0, "zmp_roll", "in [0, 1]",
+          config_.zmp_roll);
   require(config_.swing_apex_phase_min >= 0.1 && config_.swing_apex_phase_min <= 0.5,
           "swing_apex_phase_min", "in [0.1, 0.5]", config_.swing_apex_phase_min);
   arm_q_ref_ = Eigen::VectorXd::Zero(kNumArmJoints);

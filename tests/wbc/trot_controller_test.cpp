@@ -4,6 +4,7 @@
 // 3 s of trotting forward and back with the hand held at a world point by the arm's IK; blind on
 // stairs (issue 11): a riser hit restarts the swing over the riser, and later swings rise higher;
 // a push on the ramp moves the swings' landings along the feet's estimated ground.
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -386,6 +387,20 @@ TEST(TrotControllerTest, RefusesAnApexPhaseNoSwingCouldRun) {
   config.swing_apex_phase_min = 0.05;
   EXPECT_THROW(TrotController(robot(), config), std::invalid_argument);
   config.swing_apex_phase_min = 0.5;
+  EXPECT_NO_THROW(TrotController(robot(), config));
+}
+
+TEST(TrotControllerTest, RefusesAZmpRollTheMpcWouldRefuseAtEveryReplan) {
+  // LipMpc refuses a roll outside [0, 1] as invalid input and keeps its plan: the trot would
+  // walk on a stale plan without a word.
+  TrotConfig config;
+  config.zmp_roll = 1.5;
+  expectRefusedNaming(config, "zmp_roll", "1.5");
+  config.zmp_roll = -0.1;
+  EXPECT_THROW(TrotController(robot(), config), std::invalid_argument);
+  config.zmp_roll = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(TrotController(robot(), config), std::invalid_argument);
+  config.zmp_roll = 0.5;
   EXPECT_NO_THROW(TrotController(robot(), config));
 }
 

@@ -23,14 +23,14 @@
 // at r_k = zmp_roll u u' v_k, through p_k at the step's middle. The LIP in e = x - p(t) is the same
 // pendulum (p'' = 0), so over t with the ZMP at p_s + r t the state is A(t) s + B(t) p_s + E(t) r,
 // E(t) = [t - sinh(wt)/w; 1 - cosh wt]: the decisions keep their G, and the roll adds a known term
-// to the free response. A rolling centre of pressure is what lets a trot brake down a ramp: with
-// a fixed ZMP a step sweeps the CoM v T past it, and the half of the step behind it asks the feet
-// to lean uphill, which a 20 deg ramp's cones at mu 0.45 allow by only 4.2 deg (h tan 4.2 deg =
-// 3.3 cm; above about 0.26 m/s no step could hold its speed). Rolling at the command's projection
-// onto the diagonal leaves (1 - u_x^2) = 26 % of that sweep. The end-of-step velocity target
-// becomes kappa v + (1 - kappa) r_mean, r_mean the roll averaged over the two pairs (the
-// alternating part of the roll is even about each touchdown and adds no end-of-step speed).
-// See docs/planning.md.
+// to the free response. Why roll: with a fixed ZMP a step sweeps the CoM v T past it, and the
+// half of the step behind it asks the feet to lean back, which a 20 deg down-ramp's cones at mu
+// 0.45 allow by only 4.2 deg (h tan 4.2 deg = 3.3 cm; above about 0.26 m/s no step could hold its
+// speed). Rolling at the command's projection onto the diagonal leaves (1 - u_x^2) = 26 % of that
+// sweep. (The trot leaves it off: with pushes on the slope it fell more; docs/wbc.md.) The
+// end-of-step velocity target becomes kappa v + (1 - kappa) r_mean, r_mean the roll averaged over
+// the two pairs (the alternating part of the roll is even about each touchdown and adds no
+// end-of-step speed). See docs/planning.md.
 #include <array>
 #include <limits>
 
@@ -127,8 +127,6 @@ class LipMpc {
   Eigen::Vector2d zmp_m(int k) const;
   // The ZMP of the current plan at t_s (>= the last replan), rolling with the step: world x, y (m).
   Eigen::Vector2d zmpAt_m(double t_s) const;
-  // The current step's roll rate in the heading frame of the last replan (m/s, axis 0: x, 1: y).
-  double zmpRollHeading_m_s(int axis) const { return roll0_[axis]; }
   // The same in the heading frame of the last replan (the QP's variables).
   double plannedZmpHeading_m(int axis, int k) const { return zmp_heading_[axis][k]; }
   // Foothold for step 1 of a foot in lands_next (world, m); other feet: their measured position.
