@@ -20,17 +20,22 @@ Eigen::Matrix2d yawRotation(double yaw_rad) {
   return R;
 }
 
-// The line through a pair's two nominal feet (base frame, m); zero unless exactly two are set.
-Eigen::Vector2d pairLine(const std::array<Eigen::Vector2d, kNumFeet>& offsets_m,
-                         const std::array<bool, kNumFeet>& in_pair) {
-  std::array<int, 2> feet{};
+// The two feet set in in_pair, if exactly two are.
+bool pairFeet(const std::array<bool, kNumFeet>& in_pair, std::array<int, 2>& feet) {
   int count = 0;
   for (int i = 0; i < kNumFeet; ++i) {
     if (!in_pair[i]) continue;
     if (count < 2) feet[count] = i;
     ++count;
   }
-  if (count != 2) return Eigen::Vector2d::Zero();
+  return count == 2;
+}
+
+// The line through a pair's two nominal feet (base frame, m); zero unless exactly two are set.
+Eigen::Vector2d pairLine(const std::array<Eigen::Vector2d, kNumFeet>& offsets_m,
+                         const std::array<bool, kNumFeet>& in_pair) {
+  std::array<int, 2> feet{};
+  if (!pairFeet(in_pair, feet)) return Eigen::Vector2d::Zero();
   return offsets_m[feet[0]] - offsets_m[feet[1]];
 }
 
@@ -204,38 +209,37 @@ qp::QpStatus LipMpc::replan(const LipMpcInput& in) {
   // feet, the next steps' along the nominal lines of the landing pair (odd steps) and the
   // carrying one (even), turned with the yaw at each step's middle.
   Eigen::Vector2d line0 = Eigen::Vector2d::Zero();
-  if (stance_count == 2) {
-    std::array<int, 2> feet{};
-    int n = 0;
-    for (int i = 0; i < kNumFeet; ++i) {
-      if (in.stance[i]) feet[n++] = i;
-    }
-    line0 = R0.transpose() * (in.foot_pos_m[feet[0]] - in.foot_pos_m[feet[1]]).head<2>();
+  std::array<int, 2> stance_pair{};
+  if (pairFeet(in.stance, stance_pair)) {
+    line0 =
+        R0.transpose() * (in.foot_pos_m[stance_pair[0]] - in.foot_pos_m[stance_pair[1]]).head<2>();
   }
-  const Eigen::Vector2d line_next = pairLine(params_.nominal_foot_offset_m, in.lands_next);
-  const Eigen::Vector2d line_stay = pairLine(params_.nominal_foot_offset_m, in.stance);
   const Eigen::Vector2d cmd = in.command.head<2>();
   // The current step's roll ends at the step's end, half a step past its middle ZMP p_0; from
   // the replan on it covers what is left of it (a step longer than T starts its roll later).
-  const double roll_fraction = in.zmp_roll;
   const Eigen::Vector2d roll_nominal0 =
-      rollOnLine(line0, yawRotation(yaw_rate_ * 0.5 * tau_r) * cmd, roll_fraction);
+      rollOnLine(line0, yawRotation(yaw_rate_ * 0.5 * tau_r) * cmd, in.zmp_roll);
   const double before_mid_s = std::max(-0.5 * T, 0.5 * T - tau_r);
   roll0_s_ = tau_r;
   for (int a = 0; a < kAxes; ++a) {
     zmp0_start_[a] = p0[a] + roll_nominal0[a] * before_mid_s;
     roll0_[a] = tau_r > 1e-9 ? roll_nominal0[a] * (0.5 * T - before_mid_s) / tau_r : 0.0;
   }
+  // The next steps' rolls before any turn (the nominal lines against the command, both in the
+  // heading frame of the replan): a roll turns with its line and its command, so each step's is
+  // these turned by the yaw it has turned through.
+  const Eigen::Vector2d roll_next =
+      rollOnLine(pairLine(params_.nominal_foot_offset_m, in.lands_next), cmd, in.zmp_roll);
+  const Eigen::Vector2d roll_stay =
+      rollOnLine(pairLine(params_.nominal_foot_offset_m, in.stance), cmd, in.zmp_roll);
+  const Eigen::Vector2d roll_mean = 0.5 * (roll_next + roll_stay);
   std::array<Eigen::Vector2d, kN> roll{}, target{};
   for (int k = 0; k < kN; ++k) {
-    const Eigen::Matrix2d R_mid = yawRotation(yaw_rate_ * (tau_r + (k + 0.5) * T));
-    roll[k] = rollOnLine(R_mid * (k % 2 == 0 ? line_next : line_stay), R_mid * cmd, roll_fraction);
+    roll[k] =
+        yawRotation(yaw_rate_ * (tau_r + (k + 0.5) * T)) * (k % 2 == 0 ? roll_next : roll_stay);
     // The command in the heading frame at the end of step k+1 (it turns with the yaw rate).
     const Eigen::Matrix2d R_end = yawRotation(yaw_rate_ * (tau_r + (k + 1) * T));
-    const Eigen::Vector2d v_k = R_end * cmd;
-    const Eigen::Vector2d roll_mean = 0.5 * (rollOnLine(R_end * line_next, v_k, roll_fraction) +
-                                             rollOnLine(R_end * line_stay, v_k, roll_fraction));
-    target[k] = kappa_ * v_k + (1.0 - kappa_) * roll_mean;
+    target[k] = R_end * (kappa_ * cmd + (1.0 - kappa_) * roll_mean);
   }
 
   qp::QpStatus status = qp::QpStatus::Solved;
