@@ -60,6 +60,10 @@ foreach(seed 1 2)
   add_test(NAME sweep_slope20_random_push_10s_seed${seed}
            COMMAND quadarm run ${PROJECT_SOURCE_DIR}/sweeps/slope20_random_push.yaml --headless
                    --duration 10 --seed ${seed})
+  # The stairs' random operator with pushes: its first 15 s, up the steps.
+  add_test(NAME sweep_stairs10_random_push_15s_seed${seed}
+           COMMAND quadarm run ${PROJECT_SOURCE_DIR}/sweeps/stairs10_random_push.yaml --headless
+                   --duration 15 --seed ${seed})
 endforeach()
 add_test(NAME scenario_manip_abuse_20s
          COMMAND quadarm run ${PROJECT_SOURCE_DIR}/scenarios/manip_abuse.yaml --headless --duration 20)

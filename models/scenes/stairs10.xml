@@ -1,6 +1,6 @@
 <mujoco model="quadarm_stairs10">
 <!--
-  Stairs: risers 0.10 m, treads 0.30 m, friction 0.6. Profile along x (y in [-1.5, 1.5]):
+  Stairs: risers 0.10 m, treads 0.30 m, friction 0.6. Profile along x (y in [-4, 4]: 8 m wide, so that a random operator who turns does not walk off its side):
     x < 1.00        flat floor, z = 0 (the robot starts at x = 0, its front feet at x = 0.23)
     1.00 .. 1.30   step 1 up, top z = 0.10
     1.30 .. 1.60   step 2 up, top z = 0.20
@@ -36,14 +36,14 @@
   <worldbody>
     <light name="sun" directional="true" pos="0 0 5" dir="0.3 0.2 -1" diffuse="0.6 0.6 0.6" specular="0.2 0.2 0.2" castshadow="false"/>
     <geom name="floor" type="plane" size="0 0 0.05" material="groundplane" group="0" contype="1" conaffinity="1" condim="3" priority="1" friction="0.6 0.005 0.0001"/>
-    <geom name="step_up1" type="box" size="0.15 1.5 0.075" pos="1.15 0 0.025" material="terrain" group="0" contype="1" conaffinity="1" condim="3" priority="1" friction="0.6 0.005 0.0001"/>
-    <geom name="step_up2" type="box" size="0.15 1.5 0.125" pos="1.45 0 0.075" material="terrain" group="0" contype="1" conaffinity="1" condim="3" priority="1" friction="0.6 0.005 0.0001"/>
-    <geom name="step_up3" type="box" size="0.15 1.5 0.175" pos="1.75 0 0.125" material="terrain" group="0" contype="1" conaffinity="1" condim="3" priority="1" friction="0.6 0.005 0.0001"/>
-    <geom name="step_up4" type="box" size="0.15 1.5 0.225" pos="2.05 0 0.175" material="terrain" group="0" contype="1" conaffinity="1" condim="3" priority="1" friction="0.6 0.005 0.0001"/>
-    <geom name="landing" type="box" size="0.75 1.5 0.275" pos="2.95 0 0.225" material="terrain" group="0" contype="1" conaffinity="1" condim="3" priority="1" friction="0.6 0.005 0.0001"/>
-    <geom name="step_down1" type="box" size="0.15 1.5 0.225" pos="3.85 0 0.175" material="terrain" group="0" contype="1" conaffinity="1" condim="3" priority="1" friction="0.6 0.005 0.0001"/>
-    <geom name="step_down2" type="box" size="0.15 1.5 0.175" pos="4.15 0 0.125" material="terrain" group="0" contype="1" conaffinity="1" condim="3" priority="1" friction="0.6 0.005 0.0001"/>
-    <geom name="step_down3" type="box" size="0.15 1.5 0.125" pos="4.45 0 0.075" material="terrain" group="0" contype="1" conaffinity="1" condim="3" priority="1" friction="0.6 0.005 0.0001"/>
-    <geom name="step_down4" type="box" size="0.15 1.5 0.075" pos="4.75 0 0.025" material="terrain" group="0" contype="1" conaffinity="1" condim="3" priority="1" friction="0.6 0.005 0.0001"/>
+    <geom name="step_up1" type="box" size="0.15 4.0 0.075" pos="1.15 0 0.025" material="terrain" group="0" contype="1" conaffinity="1" condim="3" priority="1" friction="0.6 0.005 0.0001"/>
+    <geom name="step_up2" type="box" size="0.15 4.0 0.125" pos="1.45 0 0.075" material="terrain" group="0" contype="1" conaffinity="1" condim="3" priority="1" friction="0.6 0.005 0.0001"/>
+    <geom name="step_up3" type="box" size="0.15 4.0 0.175" pos="1.75 0 0.125" material="terrain" group="0" contype="1" conaffinity="1" condim="3" priority="1" friction="0.6 0.005 0.0001"/>
+    <geom name="step_up4" type="box" size="0.15 4.0 0.225" pos="2.05 0 0.175" material="terrain" group="0" contype="1" conaffinity="1" condim="3" priority="1" friction="0.6 0.005 0.0001"/>
+    <geom name="landing" type="box" size="0.75 4.0 0.275" pos="2.95 0 0.225" material="terrain" group="0" contype="1" conaffinity="1" condim="3" priority="1" friction="0.6 0.005 0.0001"/>
+    <geom name="step_down1" type="box" size="0.15 4.0 0.225" pos="3.85 0 0.175" material="terrain" group="0" contype="1" conaffinity="1" condim="3" priority="1" friction="0.6 0.005 0.0001"/>
+    <geom name="step_down2" type="box" size="0.15 4.0 0.175" pos="4.15 0 0.125" material="terrain" group="0" contype="1" conaffinity="1" condim="3" priority="1" friction="0.6 0.005 0.0001"/>
+    <geom name="step_down3" type="box" size="0.15 4.0 0.125" pos="4.45 0 0.075" material="terrain" group="0" contype="1" conaffinity="1" condim="3" priority="1" friction="0.6 0.005 0.0001"/>
+    <geom name="step_down4" type="box" size="0.15 4.0 0.075" pos="4.75 0 0.025" material="terrain" group="0" contype="1" conaffinity="1" condim="3" priority="1" friction="0.6 0.005 0.0001"/>
   </worldbody>
 </mujoco>
