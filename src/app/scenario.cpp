@@ -26,7 +26,7 @@ std::string resolveScene(const YamlReader& in, const YAML::Node& node) {
   const fs::path candidate = is_path ? fs::path(in.file()).parent_path() / scene
                                      : fs::path(modelsDir()) / "scenes" / (scene + ".xml");
   if (const auto problem = model::notARegularFile(candidate.string())) {
-    in.fail(node, "scene", "a scene name (flat, slope20, stairs10) or an MJCF file",
+    in.fail(node, "scene", "a scene name (flat, slope20, stairs10, ledge15) or an MJCF file",
             "'" + scene + "' (" + *problem + " at " + candidate.string() + ")");
   }
   return candidate.lexically_normal().string();

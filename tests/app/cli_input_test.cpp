@@ -269,7 +269,7 @@ TEST_F(BadInputTest, FifosAreRefusedNotOpened) {
       file("t.yaml", "format_version: 1\nscene: robot_fifo.xml\nduration_s: 0.02\n");
   expectQuadarmRefuses({"check", t},
                        "field 'scene': expected a scene name (flat, slope20, "
-                       "stairs10) or an MJCF file, found 'robot_fifo.xml' (a FIFO");
+                       "stairs10, ledge15) or an MJCF file, found 'robot_fifo.xml' (a FIFO");
   expectRefused(QUADARM_HQP_SOLVE, {path("robot_fifo.xml")},
                 "expected a regular HQP problem file, found a special file");
 }

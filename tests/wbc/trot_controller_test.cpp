@@ -3,7 +3,8 @@
 // that allocates nothing through lift-offs, touchdowns and replans; the chicken head (issue 10):
 // 3 s of trotting forward and back with the hand held at a world point by the arm's IK; blind on
 // stairs (issue 11): a riser hit restarts the swing over the riser, and later swings rise higher;
-// a push on the ramp moves the swings' landings along the feet's estimated ground.
+// stepping off a 15 cm ledge, a front foot searches down until it finds the floor; a push on the
+// ramp moves the swings' landings along the feet's estimated ground.
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -303,6 +304,62 @@ TEST(TrotControllerTest, AStopOnTheStairsKeepsTheirSwingsRaisedForTheNextStart) 
   EXPECT_FALSE(fell);
   EXPECT_GT(restart_apex_min_m, 0.135);
   EXPECT_LT(restart_apex_min_m, 1.0);  // and there were such swings
+}
+
+// What the front feet's searches came to, stepping blind off ledge15's 15 cm ledge.
+struct StepOff {
+  bool fell = false;
+  int searches = 0;        // touchdown_event 2: no contact at a scheduled touchdown
+  int ended_on_floor = 0;  // event 3 (the search over) with the foot at the floor's height
+  int ended_in_air = 0;    // event 3 with the foot 1 cm or more above it: a stance foot in the air
+  int front_feet_on_floor = 0;
+};
+
+// From 0.21 m before the edge (front feet at x = 0.39, the edge at 0.6), 2.5 s at 0.2 m/s.
+StepOff trotOffTheLedge(const TrotConfig& config) {
+  sim::Simulation sim(kModels + "/scenes/ledge15.xml", sim::SimConfig{});
+  model::VectorQ q0 = robot().standPose();
+  q0[0] = 0.15;
+  sim.reset(q0, model::VectorV::Zero());
+  TrotController controller(robot(), config);
+  controller.reset(sim.state());
+  control::JointCommand command;
+  const control::OperatorCommand op = trottingForward(0.2);
+  StepOff out;
+  std::array<bool, 2> on_floor{};
+  while (sim.time_s() < 2.5 - 1e-9) {
+    const control::RobotState state = sim.state();
+    controller.compute(state, op, command);
+    const control::TrackingDiagnostics& d = *controller.tracking();
+    for (int f = 0; f < 2; ++f) {  // FL, FR
+      // The floor is at z = -0.15; a foot standing on it is at about -0.154 m (its reference
+      // point).
+      if (d.touchdown_event[f] == 2) ++out.searches;
+      if (d.touchdown_event[f] == 3)
+        ++(d.foot_pos_m[f].z() < -0.14 ? out.ended_on_floor : out.ended_in_air);
+      if (d.stance[f] && state.foot_contact[f] && d.foot_pos_m[f].z() < -0.12) on_floor[f] = true;
+    }
+    if (!sim.stepControlPeriod(command)) {
+      out.fell = true;
+      break;
+    }
+  }
+  out.front_feet_on_floor = on_floor[0] + on_floor[1];
+  return out;
+}
+
+TEST(TrotControllerTest, AFrontFootSteppingOffA15cmLedgeSearchesDownUntilItFindsTheFloor) {
+  // Blind, the first front foot aims its landing at the platform's height past the edge, finds
+  // nothing there, and searches straight down. The search must reach past the ledge's 15 cm and
+  // the foot's lag behind its reference, 4-5 cm at the end: with the 0.12 m it had (TrotConfig::
+  // late_touchdown_depth_m) and with 0.17, the first search ended above the floor and the foot
+  // became a stance foot in the air.
+  const StepOff off = trotOffTheLedge(TrotConfig{});
+  EXPECT_FALSE(off.fell);
+  EXPECT_GE(off.searches, 2);
+  EXPECT_EQ(off.ended_in_air, 0);
+  EXPECT_GE(off.ended_on_floor, 2);
+  EXPECT_EQ(off.front_feet_on_floor, 2);
 }
 
 TEST(TrotControllerTest, APushOnTheRampMovesTheSwingsLandingsAlongTheFeetsGround) {
