@@ -204,7 +204,7 @@ struct TrotConfig : CoreConfig {
   // ran from 0.3 to 0.76 m/s and the trot fell; at 1.2 m/s it takes about 0.1 s. The depth: a step
   // of 0.3 m over the edge of a 20 deg ramp lands 11 cm below the plateau's extrapolation (0.08
   // m left the foot a stance foot in the air). And blind, the first step down off a landing or a
-  // ledge is searched for from the landing's height, with the foot 2-4 cm behind its reference:
+  // ledge is searched for from the landing's height, with the foot 4-5 cm behind its reference:
   // 0.12 m ended the search at a 12 cm tread's height, and 0.12 or 0.17 m left a foot 2-5 cm
   // above the floor below a 15 cm ledge. With 0.2 m, 62 of 80 random operators crossed 12 cm
   // stairs against 51; on the 10 cm stairs and the slope the same seeds fell (docs/wbc.md).
