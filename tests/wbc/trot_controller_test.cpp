@@ -33,6 +33,13 @@ control::OperatorCommand trottingForward(double vx_m_s) {
   return op;
 }
 
+// Puts the robot at rest in its stand pose with its base at x_m along the world's x axis.
+void standAt(sim::Simulation& sim, double x_m) {
+  model::VectorQ q0 = robot().standPose();
+  q0[0] = x_m;
+  sim.reset(q0, model::VectorV::Zero());
+}
+
 // The controller refuses `config` with an error naming TrotConfig.<field> and the value it got.
 void expectRefusedNaming(const TrotConfig& config, const std::string& field,
                          const std::string& got) {
@@ -168,9 +175,7 @@ struct StepUp {
 // at 1.0), 2.5 s of trotting at 0.2 m/s.
 StepUp trotUpTheFirstStep(const TrotConfig& config) {
   sim::Simulation sim(kModels + "/scenes/stairs10.xml", sim::SimConfig{});
-  model::VectorQ q0 = robot().standPose();
-  q0[0] = 0.6;
-  sim.reset(q0, model::VectorV::Zero());
+  standAt(sim, 0.6);
   TrotController controller(robot(), config);
   controller.reset(sim.state());
   control::JointCommand command;
@@ -265,9 +270,7 @@ TEST(TrotControllerTest, AStopOnTheStairsKeepsTheirSwingsRaisedForTheNextStart) 
   // trot stops and stands), then on again: the first swings of the new start are still the
   // stairs' 0.14 m ones, not the flat 0.08 m that met the risers.
   sim::Simulation sim(kModels + "/scenes/stairs10.xml", sim::SimConfig{});
-  model::VectorQ q0 = robot().standPose();
-  q0[0] = 0.6;
-  sim.reset(q0, model::VectorV::Zero());
+  standAt(sim, 0.6);
   TrotConfig config;
   ASSERT_LT(config.stepped_memory_s, 4.0);
   TrotController controller(robot(), config);
@@ -318,9 +321,7 @@ struct StepOff {
 // From 0.21 m before the edge (front feet at x = 0.39, the edge at 0.6), 2.5 s at 0.2 m/s.
 StepOff trotOffTheLedge(const TrotConfig& config) {
   sim::Simulation sim(kModels + "/scenes/ledge15.xml", sim::SimConfig{});
-  model::VectorQ q0 = robot().standPose();
-  q0[0] = 0.15;
-  sim.reset(q0, model::VectorV::Zero());
+  standAt(sim, 0.15);
   TrotController controller(robot(), config);
   controller.reset(sim.state());
   control::JointCommand command;
@@ -369,9 +370,7 @@ TEST(TrotControllerTest, APushOnTheRampMovesTheSwingsLandingsAlongTheFeetsGround
   // is: a level move aimed a foot moved 10 cm up the ramp 3.6 cm into it (and down one, 3.6 cm
   // above it, where the foot then searched while the CoM ran on).
   sim::Simulation sim(kModels + "/scenes/slope20.xml", sim::SimConfig{});
-  model::VectorQ q0 = robot().standPose();
-  q0[0] = 0.4;
-  sim.reset(q0, model::VectorV::Zero());
+  standAt(sim, 0.4);
   sim.addPush(sim::Push{"trunk", Eigen::Vector3d(120.0, 0.0, 0.0), 4.5, 0.1});
   TrotController controller(robot(), TrotConfig{});
   controller.reset(sim.state());
