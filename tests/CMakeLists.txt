@@ -81,7 +81,7 @@ set_target_properties(arm_ik_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_B
 # governor and the arm IKs (on the robot model).
 quadarm_test(plan_tests SOURCES plan/gait_test.cpp plan/lip_mpc_test.cpp plan/swing_trajectory_test.cpp
                          plan/terrain_estimate_test.cpp plan/foot_friction_cone_test.cpp
-                         plan/foothold_history_test.cpp
+                         plan/foothold_history_test.cpp plan/slope_speed_limit_test.cpp
                          plan/ee_governor_test.cpp plan/arm_tracking_ik_test.cpp
                          LIBS quadarm_plan)
 # The controller fuzz in short (issue 8 item 9): 1e4 random ticks, every count 0.

@@ -91,7 +91,7 @@ void CsvLog::writeHeader() {
       for (const char* axis : {"x", "y", "z"}) out << ',' << quantity << '_' << axis << "_m";
       for (const char* axis : {"vx", "vy", "vz"}) out << ',' << quantity << '_' << axis << "_m_s";
     }
-    out << ",zmp_x_m,zmp_y_m,ground_est_z_m,ground_est_rise_rad";
+    out << ",zmp_x_m,zmp_y_m,ground_est_z_m,ground_est_rise_rad,base_speed_limit_m_s";
     for (const char* quantity : {"foothold", "foot_ref"}) {
       for (int f = 0; f < control::kNumFeet; ++f) {
         for (const char* axis : {"x", "y", "z"})
@@ -167,7 +167,8 @@ void CsvLog::write(const control::RobotState& state, const control::JointCommand
       position(tracking->com_pos_m);
       position(tracking->com_vel_m_s);
       out << ',' << tracking->zmp_m.x() << ',' << tracking->zmp_m.y();
-      out << ',' << tracking->ground_height_m << ',' << tracking->ground_rise_rad;
+      out << ',' << tracking->ground_height_m << ',' << tracking->ground_rise_rad << ','
+          << tracking->base_speed_limit_m_s;
       for (const Eigen::Vector3d& p : tracking->foothold_m) position(p);
       for (const Eigen::Vector3d& p : tracking->foot_ref_pos_m) position(p);
       out << ',' << armTargetCode(tracking->arm_target);

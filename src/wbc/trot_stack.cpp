@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -46,6 +47,25 @@ plan::LipMpcParams mpcParamsFor(const model::RobotModel& model, const TrotConfig
   return p;
 }
 
+plan::SlopeSpeedLimitParams slopeSpeedParamsFor(const TrotConfig& config,
+                                                const plan::LipMpcParams& mpc) {
+  plan::SlopeSpeedLimitParams p;
+  p.mu = config.friction.mu;
+  p.com_height_m = mpc.com_height_m;
+  p.step_duration_s = mpc.step_duration_s;
+  p.allowance = config.slope_speed_allowance;
+  p.speed_min_m_s = config.slope_speed_min_m_s;
+  p.memory_m = config.slope_memory_m;
+  p.level_rad = config.slope_level_rad;
+  return p;
+}
+
+// v scaled down, direction kept, to a norm of at most max.
+void clampNorm(double max, Eigen::Ref<Eigen::Vector2d> v) {
+  const double n = v.norm();
+  if (n > max) v *= max / n;
+}
+
 }  // namespace
 
 TrotConfig::TrotConfig() {
@@ -59,6 +79,7 @@ TrotStack::TrotStack(const model::RobotModel& model, const TrotConfig& config)
     : config_(config),
       gait_(config_.gait),
       mpc_(mpcParamsFor(model, config_)),
+      slope_speed_(slopeSpeedParamsFor(config_, mpc_.params())),
       swing_{plan::SwingTrajectory(config_.swing), plan::SwingTrajectory(config_.swing),
              plan::SwingTrajectory(config_.swing), plan::SwingTrajectory(config_.swing)},
       terrain_(config_.terrain),
@@ -159,6 +180,8 @@ void TrotStack::reset(const model::RobotDynamics& dyn, const model::VectorQ& q) 
   swing_trunk_relative_.fill(false);
   stepped_s_ = 0.0;
   stepped_down_ = false;
+  slope_speed_.reset();
+  speed_limit_m_s_ = slope_speed_.limit_m_s();
   ticks_since_plan_ = 0;
   mid_step_replans_ = 0;
   arm_.reset(dyn, q);
@@ -218,6 +241,9 @@ void TrotStack::replan(const model::RobotDynamics& dyn) {
   for (int f = 0; f < kNumFeet; ++f) mpc_in_.foot_pos_m[f] = dyn.foot_pos_m[f];
   const bool commanded = command_.squaredNorm() > 0.0;
   mpc_in_.command = commanded ? Eigen::Vector3d(command_ + velocity_bias_) : command_;
+  // The bias too: learned on the way up (up to 0.08 m/s), it carried the trot onto the top at
+  // 0.45 m/s on a 0.4 m/s command.
+  clampNorm(speedLimit_m_s(mpc_in_.command.head<2>()), mpc_in_.command.head<2>());
   mpc_in_.heading_yaw_rad = yaw_ref_rad_;
   mpc_in_.zmp_roll = config_.zmp_roll;
   mpc_.replan(mpc_in_);  // on a failed QP the MPC holds its ZMP (no stepping on): still safe
@@ -339,11 +365,16 @@ void TrotStack::updateContacts(const model::RobotDynamics& dyn, const control::R
   // The command the gait and the MPC follow: the operator's, with its acceleration limited, so
   // that a joystick step becomes a ramp the LIP plan can follow without overshooting.
   // With a world-fixed hand target, only as fast as the arm can follow (ArmTarget).
-  const Eigen::Vector3d raw = op.base_velocity.allFinite()
-                                  ? arm_.governBaseVelocity(dyn, yaw_ref_rad_, op.base_velocity)
-                                  : Eigen::Vector3d::Zero();
-  const Eigen::Vector3d& target = raw;
+  Eigen::Vector3d target = op.base_velocity.allFinite()
+                               ? arm_.governBaseVelocity(dyn, yaw_ref_rad_, op.base_velocity)
+                               : Eigen::Vector3d::Zero();
   const double dt = config_.control_dt_s;
+  // And no faster than the slopes walked let it brake (TrotConfig::slope_speed_allowance).
+  if (!(stepped_s_ > 0.0)) {
+    slope_speed_.update(ground_gradient_, dyn.com_vel_m_s.head<2>().norm(), dt);
+  }
+  speed_limit_m_s_ = speedLimit_m_s(target.head<2>());
+  clampNorm(speed_limit_m_s_, target.head<2>());
   for (int i = 0; i < 3; ++i) {
     const double step =
         (i < 2 ? config_.command_acc_max_m_s2 : config_.command_yaw_acc_max_rad_s2) * dt;
@@ -654,6 +685,18 @@ void TrotStack::updateGround() {
   ground_gradient_ += alpha * (terrain_.gradient() - ground_gradient_);
 }
 
+double TrotStack::speedLimit_m_s(const Eigen::Vector2d& heading_velocity_m_s) const {
+  // Climbing, the trot brakes by leaning back onto the slope: no limit while the ground rises
+  // along the velocity by more than slope_level_rad (and the velocity bias learned there is
+  // what carries a slow climb). The limit is for the way across and down.
+  const double speed = heading_velocity_m_s.norm();
+  if (!(speed > 0.0)) return slope_speed_.limit_m_s();
+  const Eigen::Vector2d along =
+      Eigen::Rotation2Dd(yaw_ref_rad_).toRotationMatrix() * heading_velocity_m_s / speed;
+  const bool climbing = ground_gradient_.dot(along) > std::tan(config_.slope_level_rad);
+  return climbing ? std::numeric_limits<double>::infinity() : slope_speed_.limit_m_s();
+}
+
 double TrotStack::groundRise_rad(double yaw_rad) const {
   return std::atan(ground_gradient_.dot(Eigen::Vector2d(std::cos(yaw_rad), std::sin(yaw_rad))));
 }
@@ -766,6 +809,7 @@ void TrotStack::writeTracking(control::TrackingDiagnostics& t) const {
   t.zmp_m = mpc_.zmpAt_m(t_s_);
   t.ground_height_m = groundAt(base_pos_m_.head<2>());
   t.ground_rise_rad = groundRise_rad(yaw_ref_rad_);
+  t.base_speed_limit_m_s = speed_limit_m_s_;
   // The base's reference: the measured position (trotting tracks the CoM, not the base's
   // position) and the reference orientation.
   t.base_ref_pos_m = base_pos_m_;

@@ -82,6 +82,7 @@ TEST(CsvLogTest, ATrottingStackGetsItsColumnsWithTheirValues) {
   tracking.zmp_m = {0.9, 2.1};
   tracking.ground_height_m = 0.37;
   tracking.ground_rise_rad = 0.33;
+  tracking.base_speed_limit_m_s = 0.3;
   tracking.foothold_m[2] = {0.7, 0.2, 0.01};
   tracking.foot_ref_pos_m[1] = {0.3, -0.2, 0.08};
   tracking.arm_target = "heading";
@@ -110,6 +111,7 @@ TEST(CsvLogTest, ATrottingStackGetsItsColumnsWithTheirValues) {
   EXPECT_EQ(t.at("zmp_y_m"), 2.1);
   EXPECT_EQ(t.at("ground_est_z_m"), 0.37);
   EXPECT_EQ(t.at("ground_est_rise_rad"), 0.33);
+  EXPECT_EQ(t.at("base_speed_limit_m_s"), 0.3);
   EXPECT_EQ(t.at("foothold_HL_x_m"), 0.7);
   EXPECT_EQ(t.at("foot_ref_FR_z_m"), 0.08);
   // The arm's target is the tracking block's ee_ref_*, not repeated.

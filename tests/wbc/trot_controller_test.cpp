@@ -4,7 +4,9 @@
 // 3 s of trotting forward and back with the hand held at a world point by the arm's IK; blind on
 // stairs (issue 11): a riser hit restarts the swing over the riser, and later swings rise higher;
 // stepping off a 15 cm ledge, a front foot searches down until it finds the floor; a push on the
-// ramp moves the swings' landings along the feet's estimated ground.
+// ramp moves the swings' landings along the feet's estimated ground; across a ramp's top the
+// command is held to the speed the slope lets the trot brake.
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -408,6 +410,71 @@ TEST(TrotControllerTest, APushOnTheRampMovesTheSwingsLandingsAlongTheFeetsGround
   EXPECT_FALSE(fell);
   EXPECT_GE(moves_on_the_ramp, 2);  // the push moved landings of feet standing on the ramp
   EXPECT_LT(off_ground_max_m, 1e-6);
+}
+
+// Trots from a stand at x = 0.6 m up the 20 degree ramp and onto its 1.5 m top at 0.45 m/s
+// asked, for 9 s; over the last second (on the top): the CoM's mean speed, the speed limit the
+// trot reported, how far its shaped command went past that limit (m/s) and the base's x range.
+struct TopCrossing {
+  bool fell = false;
+  double speed_m_s = 0.0;
+  double limit_m_s = std::numeric_limits<double>::infinity();
+  double over_m_s = -std::numeric_limits<double>::infinity();
+  double x_min_m = std::numeric_limits<double>::infinity();
+  double x_max_m = -std::numeric_limits<double>::infinity();
+};
+TopCrossing crossTheTop(const TrotConfig& config) {
+  sim::Simulation sim(kModels + "/scenes/slope20.xml", sim::SimConfig{});
+  standAt(sim, 0.6);
+  TrotController controller(robot(), config);
+  controller.reset(sim.state());
+  control::JointCommand command;
+  const control::OperatorCommand op = trottingForward(0.45);
+  TopCrossing top;
+  const double end_s = 9.0, window_s = 1.0;
+  while (sim.time_s() < end_s - 1e-9) {
+    controller.compute(sim.state(), op, command);
+    const control::TrackingDiagnostics& d = *controller.tracking();
+    if (sim.time_s() >= end_s - window_s) {
+      top.limit_m_s = d.base_speed_limit_m_s;
+      top.over_m_s = std::max(top.over_m_s, d.base_vel_cmd.head<2>().norm() - top.limit_m_s);
+      top.speed_m_s += d.com_vel_m_s.head<2>().norm() * sim.controlPeriod_s() / window_s;
+      top.x_min_m = std::min(top.x_min_m, sim.state().q[0]);
+      top.x_max_m = std::max(top.x_max_m, sim.state().q[0]);
+    }
+    if (!sim.stepControlPeriod(command)) {
+      top.fell = true;
+      break;
+    }
+  }
+  return top;
+}
+
+TEST(TrotControllerTest, AcrossTheTopOfARampTheSpeedIsHeldToWhatTheSlopeLetsItBrake) {
+  // Asked for 0.45 m/s, the trot climbs the 20 degree ramp (no limit while the ground rises
+  // ahead) and then, on the level top, remembers the ramp: its command is held to 1.13 x 2 h
+  // tan(atan(0.45) - 20 deg) / T, about 0.3 m/s (plan/slope_speed_limit.h), with the trot's own h
+  // (its stand pose's CoM height) and T (0.25 s). Near atan(mu) the bound is steep in the
+  // slope, 0.07 m/s a degree: the plane read the ramp to within half a degree.
+  const TopCrossing held = crossTheTop(TrotConfig{});
+  ASSERT_FALSE(held.fell);
+  EXPECT_GT(held.x_min_m, 2.35);  // all four feet on the top (its edges at x = 2.1 and 3.6 m)
+  EXPECT_LT(held.x_max_m, 3.35);
+  const plan::LipMpcParams mpc = TrotController(robot(), TrotConfig{}).stack().mpc().params();
+  const auto bound_m_s = [&](double slope_deg) {
+    return 1.13 * 2.0 * mpc.com_height_m * std::tan(std::atan(0.45) - slope_deg * M_PI / 180.0) /
+           mpc.step_duration_s;
+  };
+  EXPECT_GT(held.limit_m_s, bound_m_s(20.5));
+  EXPECT_LT(held.limit_m_s, bound_m_s(19.5));
+  EXPECT_LE(held.over_m_s, 1e-9);
+  EXPECT_LT(held.speed_m_s, held.limit_m_s + 0.02);
+  // Without the limit the same crossing runs at about the 0.45 m/s asked.
+  TrotConfig unlimited;
+  unlimited.slope_speed_allowance = 100.0;
+  const TopCrossing free = crossTheTop(unlimited);
+  ASSERT_FALSE(free.fell);
+  EXPECT_GT(free.speed_m_s, held.limit_m_s + 0.08);
 }
 
 TEST(TrotControllerTest, RefusesASwingCorrectionThatWouldEndPastTheHorizontalMove) {

@@ -2,6 +2,7 @@
 // The interface every controller implements. It sees only RobotState and OperatorCommand and
 // returns a JointCommand: no simulator types, so the same controller can drive hardware.
 #include <array>
+#include <limits>
 #include <string>
 
 #include <Eigen/Core>
@@ -90,6 +91,9 @@ struct TrackingDiagnostics {
   // the trunk's pitch reference is this, nose up).
   double ground_height_m = 0.0;
   double ground_rise_rad = 0.0;
+  // The walking speed the trot allows after the slopes it walked (m/s, +infinity when none;
+  // plan/slope_speed_limit.h): the shaped command base_vel_cmd is held to it.
+  double base_speed_limit_m_s = std::numeric_limits<double>::infinity();
   std::array<Eigen::Vector3d, kNumFeet> foothold_m{};  // a swing foot's target; else its position
   std::array<Eigen::Vector3d, kNumFeet> foot_ref_pos_m{};  // the swing reference (stance: position)
   // The schedule put this foot down at this tick (a scheduled touchdown), for timing metrics.

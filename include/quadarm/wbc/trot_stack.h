@@ -22,6 +22,7 @@
 #include "quadarm/plan/foothold_history.h"
 #include "quadarm/plan/gait.h"
 #include "quadarm/plan/lip_mpc.h"
+#include "quadarm/plan/slope_speed_limit.h"
 #include "quadarm/plan/swing_trajectory.h"
 #include "quadarm/plan/terrain_estimate.h"
 #include "quadarm/wbc/arm_target.h"
@@ -306,6 +307,23 @@ struct TrotConfig : CoreConfig {
   // the step bound saturated and the trot ran away.
   double command_acc_max_m_s2 = 1.0;
   double command_yaw_acc_max_rad_s2 = 2.0;
+  // After a slope, the walking speed its steepest ground lets a fixed-ZMP trot brake at
+  // (plan/slope_speed_limit.h), on the command and on the command plus velocity bias that the MPC
+  // follows. It holds until the robot has walked slope_memory_m on ground no steeper than
+  // slope_level_rad, and not while the ground rises along the walk by more than that: climbing,
+  // the trot brakes by leaning onto the slope, and the bias learned there carries a slow climb.
+  // Why: blind, a trot that climbed a ramp at 0.4 m/s reached the far ramp's edge at 0.45-0.48
+  // m/s, and there it could not brake. A 0.2 m/s command given as soon as the plane showed the
+  // descent still left the plan's CoM reference accelerating from 0.43 to 0.68 m/s. The bound is
+  // 0.266 m/s on 20 degrees at this trot's mu, h and T. The allowance walks at 1.13 times that,
+  // 0.30 m/s, the speed slope20's must-show asks for. A limit of 0.27, 0.30 or 0.33 m/s met 75-79
+  // of 80 random operators where main met 70-72. At 1.15 (0.31 m/s), slope20's planned falls
+  // went from 14 to 38, against its guard of 25. Stepped ground does not count: its treads are
+  // level (stepped_memory_s).
+  double slope_speed_allowance = 1.13;
+  double slope_speed_min_m_s = 0.1;
+  double slope_memory_m = 3.0;
+  double slope_level_rad = 0.1;
   Eigen::Vector3d velocity_bias_max{0.08, 0.0, 0.2};  // m/s, m/s, rad/s
 };
 
@@ -341,6 +359,8 @@ class TrotStack final : public TaskStack {
   TrotConfig config_;
   plan::Gait gait_;
   plan::LipMpc mpc_;
+  plan::SlopeSpeedLimit slope_speed_;  // after mpc_: built from its height and step
+  double speed_limit_m_s_ = 0.0;       // the limit on this tick's command (m/s; +inf: none)
   plan::LipMpcInput mpc_in_;
   std::array<plan::SwingTrajectory, control::kNumFeet> swing_;
   std::array<PointReference, control::kNumFeet> foot_ref_{};
@@ -384,6 +404,9 @@ class TrotStack final : public TaskStack {
   // The ground's rise along the heading yaw_rad (rad, > 0 uphill ahead): the trunk's nose-up
   // pitch reference.
   double groundRise_rad(double yaw_rad) const;
+  // The speed limit for walking at this heading-frame velocity: the slopes' limit, or none while
+  // the ground rises along it (TrotConfig::slope_speed_allowance).
+  double speedLimit_m_s(const Eigen::Vector2d& heading_velocity_m_s) const;
   // The trunk's orientation reference: the yaw reference, pitched and rolled with the ground.
   Eigen::Matrix3d terrainOrientation(double yaw_rad) const;
   SafeSetParams safe_set_;  // config_.safe_set with its tilt band centred on the ground's slope
