@@ -49,6 +49,19 @@ plan::LipMpcParams mpcParamsFor(const model::RobotModel& model, const TrotConfig
 
 plan::SlopeSpeedLimitParams slopeSpeedParamsFor(const TrotConfig& config,
                                                 const plan::LipMpcParams& mpc) {
+  // Refused here, so that the error names the trot's own fields.
+  const auto require = [](bool ok, const char* field, const char* expected, double got) {
+    if (ok && std::isfinite(got)) return;
+    std::ostringstream msg;
+    msg << "TrotConfig." << field << ": expected " << expected << ", got " << got;
+    throw std::invalid_argument(msg.str());
+  };
+  require(config.slope_speed_allowance > 0.0, "slope_speed_allowance", "> 0",
+          config.slope_speed_allowance);
+  require(config.slope_speed_min_m_s > 0.0, "slope_speed_min_m_s", "> 0 m/s",
+          config.slope_speed_min_m_s);
+  require(config.slope_memory_m > 0.0, "slope_memory_m", "> 0 m", config.slope_memory_m);
+  require(config.slope_level_rad >= 0.0, "slope_level_rad", ">= 0 rad", config.slope_level_rad);
   plan::SlopeSpeedLimitParams p;
   p.mu = config.friction.mu;
   p.com_height_m = mpc.com_height_m;
@@ -60,10 +73,10 @@ plan::SlopeSpeedLimitParams slopeSpeedParamsFor(const TrotConfig& config,
   return p;
 }
 
-// v scaled down, direction kept, to a norm of at most max.
-void clampNorm(double max, Eigen::Ref<Eigen::Vector2d> v) {
-  const double n = v.norm();
-  if (n > max) v *= max / n;
+// v scaled down, direction kept, to a norm of at most max_norm (+infinity: unchanged).
+void clampNorm(double max_norm, Eigen::Ref<Eigen::Vector2d> v) {
+  const double norm = v.norm();
+  if (norm > max_norm) v *= max_norm / norm;
 }
 
 }  // namespace
@@ -242,7 +255,10 @@ void TrotStack::replan(const model::RobotDynamics& dyn) {
   const bool commanded = command_.squaredNorm() > 0.0;
   mpc_in_.command = commanded ? Eigen::Vector3d(command_ + velocity_bias_) : command_;
   // The bias too: learned on the way up (up to 0.08 m/s), it carried the trot onto the top at
-  // 0.45 m/s on a 0.4 m/s command.
+  // 0.45 m/s on a 0.4 m/s command. This cut is not shaped (at most the bias's 0.08 m/s in one
+  // replan), and the bias goes on learning while it is cut, so it may still hold 0.08 m/s
+  // when the limit is forgotten. Cutting the bias itself to what the limit let through (an
+  // anti-windup) was measured and dropped: slope20 slid 2.7-3.5 cm (docs/wbc.md).
   clampNorm(speedLimit_m_s(mpc_in_.command.head<2>()), mpc_in_.command.head<2>());
   mpc_in_.heading_yaw_rad = yaw_ref_rad_;
   mpc_in_.zmp_roll = config_.zmp_roll;
@@ -689,10 +705,10 @@ double TrotStack::speedLimit_m_s(const Eigen::Vector2d& heading_velocity_m_s) co
   // Climbing, the trot brakes by leaning back onto the slope: no limit while the ground rises
   // along the velocity by more than slope_level_rad (and the velocity bias learned there is
   // what carries a slow climb). The limit is for the way across and down.
-  const double speed = heading_velocity_m_s.norm();
-  if (!(speed > 0.0)) return slope_speed_.limit_m_s();
+  const double speed_m_s = heading_velocity_m_s.norm();
+  if (!(speed_m_s > 0.0)) return slope_speed_.limit_m_s();
   const Eigen::Vector2d along =
-      Eigen::Rotation2Dd(yaw_ref_rad_).toRotationMatrix() * heading_velocity_m_s / speed;
+      Eigen::Rotation2Dd(yaw_ref_rad_).toRotationMatrix() * heading_velocity_m_s / speed_m_s;
   const bool climbing = ground_gradient_.dot(along) > std::tan(config_.slope_level_rad);
   return climbing ? std::numeric_limits<double>::infinity() : slope_speed_.limit_m_s();
 }

@@ -1,5 +1,6 @@
 // plan::SlopeSpeedLimit: its bound against a LIP step integrated numerically (the oracle: the
-// backward lean a periodic fixed-ZMP step needs at its start), and its memory of the slopes.
+// friction a periodic fixed-ZMP step down the slope needs, from its integrated path, resolved on
+// the slope), and its memory of the slopes.
 #include "quadarm/plan/slope_speed_limit.h"
 
 #include <cmath>
@@ -25,24 +26,42 @@ void walk(SlopeSpeedLimit& limit, const Eigen::Vector2d& gradient, double distan
   for (int i = 0; i < ticks; ++i) limit.update(gradient, speed_m_s, dt_s);
 }
 
-// The largest |x - p| / h over one periodic LIP step of mean speed v: x'' = (g / h) (x - p)
-// integrated with small steps from the x(0) - p and x'(0) that make the step periodic (the CoM
-// ends as far ahead of the ZMP as it began behind it, at the speed it began with).
-double periodicStepLean(double v_m_s, double h_m, double T_s) {
-  const double g = 9.81, w = std::sqrt(g / h_m);
-  // Periodic: x(t) - p = d sinh(w (t - T/2)) / sinh(w T/2), mean speed 2 d / T.
+// Walking down ground of this slope at mean speed v, one periodic fixed-ZMP LIP step
+// (x'' = (g / h) (x - p), height constant): the largest ratio of the ground force's component
+// along the slope to its normal component. The step is found by shooting: it starts v T / 2
+// behind the ZMP (it covers v T, symmetric about it), and its start speed is bisected until it
+// ends as far ahead. The force m (x'', g) comes from the integrated path, and it is resolved on
+// ground falling at `slope_rad` along x.
+double periodicStepFrictionRatio(double v_m_s, double slope_rad, double h_m, double T_s) {
+  const double g = 9.81, w2 = g / h_m;
   const double d = v_m_s * T_s / 2.0;
-  double x = -d, xd = d * w * std::cosh(w * T_s / 2.0) / std::sinh(w * T_s / 2.0);
-  double lean_max = std::abs(x) / h_m;
-  const int n = 200000;
+  const int n = 20000;
   const double dt = T_s / n;
-  for (int i = 0; i < n; ++i) {  // semi-implicit Euler
-    xd += w * w * x * dt;
-    x += xd * dt;
-    lean_max = std::max(lean_max, std::abs(x) / h_m);
+  const auto endOffset = [&](double xd0) {
+    double x = -d, xd = xd0;
+    for (int i = 0; i < n; ++i) {  // semi-implicit Euler
+      xd += w2 * x * dt;
+      x += xd * dt;
+    }
+    return x;
+  };
+  double lo = 0.0, hi = 10.0 * v_m_s + 1.0;  // end offsets below and above +d
+  for (int k = 0; k < 200; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (endOffset(mid) < d ? lo : hi) = mid;
   }
-  EXPECT_NEAR(x, d, 1e-4 * d);  // periodic: it ends as far ahead as it began behind
-  return lean_max;
+  const Eigen::Vector2d along(std::cos(slope_rad), -std::sin(slope_rad));  // downhill, (x, z)
+  const Eigen::Vector2d normal(std::sin(slope_rad), std::cos(slope_rad));
+  double x = -d, xd = 0.5 * (lo + hi), ratio_max = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double xd_next = xd + w2 * x * dt;
+    const Eigen::Vector2d force((xd_next - xd) / dt, g);  // per kg
+    ratio_max = std::max(ratio_max, std::abs(force.dot(along)) / force.dot(normal));
+    xd = xd_next;
+    x += xd * dt;
+  }
+  EXPECT_NEAR(x, d, 1e-6);  // periodic
+  return ratio_max;
 }
 
 TEST(SlopeSpeedLimit, NoLimitBeforeASlopeAndNoneOnLevelGround) {
@@ -53,7 +72,7 @@ TEST(SlopeSpeedLimit, NoLimitBeforeASlopeAndNoneOnLevelGround) {
   EXPECT_EQ(limit.rememberedSlope_rad(), 0.0);
 }
 
-TEST(SlopeSpeedLimit, AtTheLimitAPeriodicLipStepLeansBackExactlyWhatTheConeLeaves) {
+TEST(SlopeSpeedLimit, AtTheBrakingSpeedAPeriodicLipStepDownTheSlopeUsesExactlyTheCone) {
   SlopeSpeedLimitParams p;
   p.com_height_m = 0.45;
   p.step_duration_s = 0.25;
@@ -61,8 +80,13 @@ TEST(SlopeSpeedLimit, AtTheLimitAPeriodicLipStepLeansBackExactlyWhatTheConeLeave
   for (double slope_deg : {5.0, 10.0, 15.0, 20.0}) {
     const double slope = slope_deg * kDeg;
     const double v_brake = limit.limitOnSlope_m_s(slope) / p.allowance;
-    const double lean = periodicStepLean(v_brake, p.com_height_m, p.step_duration_s);
-    EXPECT_NEAR(std::atan(lean), std::atan(p.mu) - slope, 1e-6) << slope_deg << " degrees";
+    // At v_brake the braking end of the step needs the whole cone; 10 % faster it needs more.
+    EXPECT_NEAR(periodicStepFrictionRatio(v_brake, slope, p.com_height_m, p.step_duration_s), p.mu,
+                2e-3)
+        << slope_deg << " degrees";
+    EXPECT_GT(periodicStepFrictionRatio(1.1 * v_brake, slope, p.com_height_m, p.step_duration_s),
+              p.mu + 0.005)
+        << slope_deg << " degrees";
   }
   // The trot's figures on 20 degrees: 0.266 m/s braked, 0.301 allowed.
   EXPECT_NEAR(limit.limitOnSlope_m_s(20.0 * kDeg) / p.allowance, 0.266, 0.0005);

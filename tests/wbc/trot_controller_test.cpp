@@ -477,6 +477,18 @@ TEST(TrotControllerTest, AcrossTheTopOfARampTheSpeedIsHeldToWhatTheSlopeLetsItBr
   EXPECT_GT(free.speed_m_s, held.limit_m_s + 0.08);
 }
 
+TEST(TrotControllerTest, RefusesASlopeSpeedLimitNamingTheTrotsOwnField) {
+  TrotConfig config;
+  config.slope_speed_allowance = -1.0;
+  expectRefusedNaming(config, "slope_speed_allowance", "-1");
+  config = TrotConfig{};
+  config.slope_memory_m = std::numeric_limits<double>::quiet_NaN();
+  expectRefusedNaming(config, "slope_memory_m", "nan");
+  config = TrotConfig{};
+  config.slope_level_rad = -0.1;
+  expectRefusedNaming(config, "slope_level_rad", "-0.1");
+}
+
 TEST(TrotControllerTest, RefusesASwingCorrectionThatWouldEndPastTheHorizontalMove) {
   // A push correction begun at retarget_max_phase must have 0.1 of the swing left before the
   // horizontal move ends, or it would move the foot sideways in its last few ticks.

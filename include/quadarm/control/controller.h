@@ -91,8 +91,10 @@ struct TrackingDiagnostics {
   // the trunk's pitch reference is this, nose up).
   double ground_height_m = 0.0;
   double ground_rise_rad = 0.0;
-  // The walking speed the trot allows after the slopes it walked (m/s, +infinity when none;
-  // plan/slope_speed_limit.h): the shaped command base_vel_cmd is held to it.
+  // The walking speed the trot allows after the slopes it walked (m/s; +infinity when it
+  // remembers none, or while it climbs; plan/slope_speed_limit.h): the horizontal norm of the
+  // shaped command base_vel_cmd is held to it, ramping down at the command's acceleration limit
+  // (1 m/s^2) when it engages.
   double base_speed_limit_m_s = std::numeric_limits<double>::infinity();
   std::array<Eigen::Vector3d, kNumFeet> foothold_m{};  // a swing foot's target; else its position
   std::array<Eigen::Vector3d, kNumFeet> foot_ref_pos_m{};  // the swing reference (stance: position)

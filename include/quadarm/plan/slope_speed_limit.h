@@ -10,19 +10,22 @@
 // too late to slow down. So after any slope this limit remembers the steepest ground and holds
 // the walking speed to allowance x v_brake of it. It forgets once the robot has walked memory_m
 // on ground no steeper than level_rad. Fixed-size state: nothing allocates.
+#include <limits>
+
 #include <Eigen/Core>
 
 namespace quadarm::plan {
 
 struct SlopeSpeedLimitParams {
-  double mu = 0.45;              // the trot's friction coefficient (its cones')
-  double com_height_m = 0.45;    // h, the LIP's height
-  double step_duration_s = 0.3;  // T, one trot step (half the gait period)
+  double mu = 0.45;               // the trot's friction coefficient (its cones')
+  double com_height_m = 0.45;     // h, the LIP's height
+  double step_duration_s = 0.25;  // T, one trot step (half the gait period)
   // The multiple of v_brake that is allowed. The trot's mu is a margin under the ground's (0.45
   // on 0.5), and a step's ZMP may shift within its pair's support line, so the trot still brakes
   // a little faster than v_brake. TrotConfig::slope_speed_allowance has the measurements.
   double allowance = 1.13;
   double speed_min_m_s = 0.1;  // the floor: on ground steeper than atan(mu) the trot still walks
+                               // (the terrain plane reads up to 0.5 rad, past atan(0.45) = 0.42)
   double memory_m = 3.0;       // the level walking after which a slope is forgotten (m)
   double level_rad = 0.1;      // ground no steeper than this counts as level
 };
@@ -50,7 +53,7 @@ class SlopeSpeedLimit {
   SlopeSpeedLimitParams params_;
   double remembered_rad_ = 0.0;
   double level_walked_m_ = 0.0;
-  double limit_m_s_ = 0.0;
+  double limit_m_s_ = std::numeric_limits<double>::infinity();
 };
 
 }  // namespace quadarm::plan

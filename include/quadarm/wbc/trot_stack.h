@@ -16,6 +16,7 @@
 // gait stopped) is the same stack with the CoM reference settling over the support polygon's
 // centre. See docs/wbc.md, "Trotting".
 #include <array>
+#include <limits>
 #include <vector>
 
 #include "quadarm/plan/foot_friction_cone.h"
@@ -360,7 +361,8 @@ class TrotStack final : public TaskStack {
   plan::Gait gait_;
   plan::LipMpc mpc_;
   plan::SlopeSpeedLimit slope_speed_;  // after mpc_: built from its height and step
-  double speed_limit_m_s_ = 0.0;       // the limit on this tick's command (m/s; +inf: none)
+  // The limit on this tick's command (m/s; +infinity: none, or climbing).
+  double speed_limit_m_s_ = std::numeric_limits<double>::infinity();
   plan::LipMpcInput mpc_in_;
   std::array<plan::SwingTrajectory, control::kNumFeet> swing_;
   std::array<PointReference, control::kNumFeet> foot_ref_{};
