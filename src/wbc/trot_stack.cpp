@@ -47,15 +47,18 @@ plan::LipMpcParams mpcParamsFor(const model::RobotModel& model, const TrotConfig
   return p;
 }
 
+// Throws std::invalid_argument "TrotConfig.<field>: expected <expected>, got <got>" unless ok
+// and got is finite.
+void require(bool ok, const char* field, const char* expected, double got) {
+  if (ok && std::isfinite(got)) return;
+  std::ostringstream msg;
+  msg << "TrotConfig." << field << ": expected " << expected << ", got " << got;
+  throw std::invalid_argument(msg.str());
+}
+
 plan::SlopeSpeedLimitParams slopeSpeedParamsFor(const TrotConfig& config,
                                                 const plan::LipMpcParams& mpc) {
   // Refused here, so that the error names the trot's own fields.
-  const auto require = [](bool ok, const char* field, const char* expected, double got) {
-    if (ok && std::isfinite(got)) return;
-    std::ostringstream msg;
-    msg << "TrotConfig." << field << ": expected " << expected << ", got " << got;
-    throw std::invalid_argument(msg.str());
-  };
   require(config.slope_speed_allowance > 0.0, "slope_speed_allowance", "> 0",
           config.slope_speed_allowance);
   require(config.slope_speed_min_m_s > 0.0, "slope_speed_min_m_s", "> 0 m/s",
@@ -105,12 +108,6 @@ TrotStack::TrotStack(const model::RobotModel& model, const TrotConfig& config)
     throw std::invalid_argument(msg.str());
   }
   // A riser hit's restart must be a swing SwingTrajectory accepts, or no restart would happen.
-  const auto require = [](bool ok, const char* field, const char* expected, double got) {
-    if (ok && std::isfinite(got)) return;
-    std::ostringstream msg;
-    msg << "TrotConfig." << field << ": expected " << expected << ", got " << got;
-    throw std::invalid_argument(msg.str());
-  };
   require(config_.riser_retry_duration_s > 0.0, "riser_retry_duration_s", "> 0 s",
           config_.riser_retry_duration_s);
   require(config_.riser_retreat_m > 0.0, "riser_retreat_m", "> 0 m", config_.riser_retreat_m);
