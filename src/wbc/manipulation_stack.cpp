@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "quadarm/model/singular_band.h"
+#include "quadarm/wbc/clamp_norm.h"
 
 namespace quadarm::wbc {
 
@@ -16,12 +17,6 @@ constexpr int kLevelSafeSet = 0;
 constexpr int kLevelEndEffector = 1;
 constexpr int kLevelBase = 2;
 constexpr int kElbow = control::kFirstArmJoint + 2;  // j3, whose stretch band the governor counts
-
-// Scales v down so that its norm is at most max.
-void clampNorm(double max, Eigen::Ref<Eigen::Vector3d> v) {
-  const double n = v.norm();
-  if (n > max) v *= max / n;
-}
 
 }  // namespace
 

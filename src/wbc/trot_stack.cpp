@@ -8,6 +8,7 @@
 
 #include <Eigen/Geometry>
 
+#include "quadarm/wbc/clamp_norm.h"
 #include "quadarm/wbc/yaw.h"
 
 namespace quadarm::wbc {
@@ -74,12 +75,6 @@ plan::SlopeSpeedLimitParams slopeSpeedParamsFor(const TrotConfig& config,
   p.memory_m = config.slope_memory_m;
   p.level_rad = config.slope_level_rad;
   return p;
-}
-
-// v scaled down, direction kept, to a norm of at most max_norm (+infinity: unchanged).
-void clampNorm(double max_norm, Eigen::Ref<Eigen::Vector2d> v) {
-  const double norm = v.norm();
-  if (norm > max_norm) v *= max_norm / norm;
 }
 
 }  // namespace
