@@ -322,6 +322,11 @@ Eigen::Vector2d TrotStack::headingDirection() const {
   return Eigen::Vector2d(std::cos(yaw_ref_rad_), std::sin(yaw_ref_rad_));
 }
 
+Eigen::Vector2d TrotStack::runDirection(const Eigen::Vector2d& step_m) const {
+  const Eigen::Vector2d heading = headingDirection();
+  return step_m.dot(heading) < -kStepInPlace_m ? Eigen::Vector2d(-heading) : heading;
+}
+
 Eigen::Vector2d TrotStack::stepDirection(const Eigen::Vector2d& step_m) const {
   const double length_m = step_m.norm();
   if (length_m < kStepInPlace_m) return headingDirection();
@@ -633,12 +638,21 @@ Eigen::Vector2d TrotStack::stepGradient(const Eigen::Vector3d& step,
 }
 
 void TrotStack::addFoothold(int foot, const Eigen::Vector3d& p_m, bool sensed) {
-  terrain_.addFoothold(p_m);
+  terrain_.addFoothold(foot, p_m);
   if (!p_m.allFinite()) return;
   FootGround& fg = foot_ground_[foot];
   if (sensed && isTreadStep(fg.foothold_m, p_m)) {
     stepped_s_ = config_.stepped_memory_s;
-    stepped_down_ = p_m.z() < fg.foothold_m.z();
+    // Down a tread is a descent only when the foot went down the way the trot walks: at a
+    // restart on the stairs, a hind foot that had landed on the first tread's nose came 2.6 cm
+    // back off it, and read as a descent it lowered the next swings to the flat ones.
+    const Eigen::Vector2d walk =
+        Eigen::Rotation2Dd(yaw_ref_rad_).toRotationMatrix() * command_.head<2>();
+    if (p_m.z() > fg.foothold_m.z()) {
+      stepped_down_ = false;
+    } else if (walk.dot((p_m - fg.foothold_m).head<2>()) > 0.0) {
+      stepped_down_ = true;
+    }
   }
   if (stepped_s_ > 0.0) {
     // A tread: level where the foot stands.
@@ -653,8 +667,13 @@ void TrotStack::addFoothold(int foot, const Eigen::Vector3d& p_m, bool sensed) {
   const Eigen::Vector3d step = p_m - fg.chord_base_m;
   const bool chord_valid =
       std::abs(step.head<2>().dot(headingDirection())) >= config_.foot_slope_min_step_m;
-  // The line the foot looks ahead along.
-  const Eigen::Vector2d along = stepDirection(step.head<2>());
+  // The line the chord's rise is read along, and the foot looks ahead along: the heading,
+  // forward or back as the foot stepped. Along the step's own direction, a step back and to the
+  // side (a sideways command while the trot drifted back off a ramp's foot) read the 2.3 cm it
+  // came down off the ramp as an 8 deg side slope, on level floor; the foot's cone tilted 17 deg
+  // sideways, the HQP could give it only 7 N, and the trunk dropped 13 cm. Along the heading the
+  // step's sideways part is explained by the plane's side slope (stepGradient).
+  const Eigen::Vector2d along = runDirection(step.head<2>());
   const Eigen::Vector2d chord = chord_valid ? stepGradient(step, along) : fg.gradient;
   const Eigen::Vector3d* ahead =
       history_.nearestAhead(foot, p_m, along,

@@ -1,5 +1,6 @@
 // The terrain estimate against planes and steps built here: the fit recovers a known plane, says
-// when the footholds are not on one, and forgets old footholds.
+// when the footholds are not on one, forgets each foot's old footholds, and keeps every foot in
+// the fit when one pair lands again and again.
 #include "quadarm/plan/terrain_estimate.h"
 
 #include <cmath>
@@ -27,8 +28,9 @@ TEST(TerrainEstimateTest, RecoversAPlaneFromFootholdsOnIt) {
   for (int step = 0; step < 6; ++step) {  // a trot up the slope: one diagonal pair per step
     const double x = 1.0 + 0.12 * step;
     const auto feet = feetAround(x, 0.2, ground);
-    t.addFoothold(feet[step % 2 == 0 ? 0 : 1]);
-    t.addFoothold(feet[step % 2 == 0 ? 3 : 2]);
+    const int front = step % 2 == 0 ? 0 : 1, hind = step % 2 == 0 ? 3 : 2;
+    t.addFoothold(front, feet[front]);
+    t.addFoothold(hind, feet[hind]);
   }
   EXPECT_NEAR(t.gradient().x(), std::tan(0.349), 1e-3);
   EXPECT_NEAR(t.gradient().y(), -0.1, 1e-3);
@@ -51,8 +53,9 @@ TEST(TerrainEstimateTest, FootholdsOnStairTreadsAreNotAPlane) {
   t.reset(feetAround(0.4, 0.0, stairs));
   for (int step = 0; step < 8; ++step) {
     const auto feet = feetAround(0.4 + 0.1 * step, 0.0, stairs);
-    t.addFoothold(feet[step % 2 == 0 ? 0 : 1]);
-    t.addFoothold(feet[step % 2 == 0 ? 3 : 2]);
+    const int front = step % 2 == 0 ? 0 : 1, hind = step % 2 == 0 ? 3 : 2;
+    t.addFoothold(front, feet[front]);
+    t.addFoothold(hind, feet[hind]);
   }
   EXPECT_GT(t.gradient().x(), 0.2);
   EXPECT_GT(t.maxResidual_m(), 0.02);
@@ -61,10 +64,12 @@ TEST(TerrainEstimateTest, FootholdsOnStairTreadsAreNotAPlane) {
 
 TEST(TerrainEstimateTest, ForgetsFootholdsOlderThanItsWindow) {
   TerrainParams p;
-  p.footholds = 8;
+  p.footholds_per_foot = 2;
   TerrainEstimate t(p);
   t.reset(feetAround(0.0, 0.0, [](double x, double) { return 0.3 * x; }));
-  for (int i = 0; i < 8; ++i) t.addFoothold({0.1 * i, 0.1 * (i % 3), 0.5});  // a level landing
+  EXPECT_EQ(t.count(), 4);
+  // A level landing: two footholds of each foot push the slope's ones out.
+  for (int i = 0; i < 8; ++i) t.addFoothold(i % 4, {0.1 * i, 0.1 * (i % 3), 0.5});
   EXPECT_EQ(t.count(), 8);
   EXPECT_NEAR(t.gradient().norm(), 0.0, 1e-9);
   EXPECT_NEAR(t.heightAt({3.0, 1.0}), 0.5, 1e-9);
@@ -83,26 +88,55 @@ TEST(TerrainEstimateTest, DegenerateAndBadFootholdsKeepItFiniteAndBounded) {
            Eigen::Vector3d(0.01, 0, 1.0)});
   EXPECT_NEAR(t.gradient().norm(), std::tan(TerrainParams{}.slope_max_rad), 1e-9);
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  const int before = t.count();
-  t.addFoothold({nan, 0.0, 0.0});
-  EXPECT_EQ(t.count(), before);
+  const Eigen::Vector2d gradient = t.gradient();
+  t.addFoothold(0, {nan, 0.0, 0.0});
+  t.addFoothold(-1, {0.0, 0.0, 5.0});  // no such foot
+  t.addFoothold(4, {0.0, 0.0, 5.0});
+  EXPECT_EQ(t.count(), 4);
+  EXPECT_EQ(t.gradient(), gradient);
   EXPECT_TRUE(std::isfinite(t.heightAt({1.0, 1.0})));
 }
 
-TEST(TerrainEstimateTest, BadParametersAreRefusedWithTheFieldNamed) {
+TEST(TerrainEstimateTest, APairThatLandsAgainAndAgainLeavesEveryFootInTheFit) {
+  // The trot stops on a 20 deg ramp and restarts in place with the pair that landed last (front
+  // left and hind right): that diagonal's footholds lie on one line. The plane must still be
+  // the ramp, from the other pair's latest footholds, not tilt about the diagonal.
+  const double rise = std::tan(0.349);
+  const auto ramp = [rise](double x, double) { return rise * x; };
   TerrainParams p;
-  p.footholds = 2;
-  EXPECT_THROW(
-      {
-        try {
-          TerrainEstimate t(p);
-        } catch (const std::invalid_argument& e) {
-          EXPECT_NE(std::string(e.what()).find("TerrainParams.footholds"), std::string::npos);
-          throw;
-        }
-      },
-      std::invalid_argument);
-  p = TerrainParams{};
+  p.footholds_per_foot = 1;
+  TerrainEstimate t(p);
+  t.reset(feetAround(1.5, 0.3, ramp));
+  for (int step = 0; step < 3; ++step) {  // in place, a centimetre back and to the side each time
+    for (int foot : {0, 3}) {
+      auto feet = feetAround(1.5 - 0.01 * step, 0.3 + 0.01 * step, ramp);
+      t.addFoothold(foot, feet[foot]);
+    }
+  }
+  EXPECT_EQ(t.count(), 4);
+  EXPECT_NEAR(t.gradient().x(), rise, 1e-3);
+  EXPECT_NEAR(t.gradient().y(), 0.0, 1e-3);
+  EXPECT_TRUE(t.planar());
+}
+
+TEST(TerrainEstimateTest, BadParametersAreRefusedWithTheFieldNamed) {
+  for (int per_foot : {0, TerrainEstimate::kMaxPerFoot + 1}) {
+    TerrainParams p;
+    p.footholds_per_foot = per_foot;
+    EXPECT_THROW(
+        {
+          try {
+            TerrainEstimate t(p);
+          } catch (const std::invalid_argument& e) {
+            EXPECT_NE(std::string(e.what()).find("TerrainParams.footholds_per_foot"),
+                      std::string::npos);
+            EXPECT_NE(std::string(e.what()).find(std::to_string(per_foot)), std::string::npos);
+            throw;
+          }
+        },
+        std::invalid_argument);
+  }
+  TerrainParams p;
   p.fit_tolerance_m = -1.0;
   EXPECT_THROW(TerrainEstimate{p}, std::invalid_argument);
   p = TerrainParams{};

@@ -4,8 +4,9 @@
 // 3 s of trotting forward and back with the hand held at a world point by the arm's IK; blind on
 // stairs (issue 11): a riser hit restarts the swing over the riser, and later swings rise higher;
 // stepping off a 15 cm ledge, a front foot searches down until it finds the floor; a push on the
-// ramp moves the swings' landings along the feet's estimated ground; across a ramp's top the
-// command is held to the speed the slope lets the trot brake.
+// ramp moves the swings' landings along the feet's estimated ground; stepping back and sideways
+// off the ramp's foot reads no side slope; across a ramp's top the command is held to the speed
+// the slope lets the trot brake.
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -412,8 +413,42 @@ TEST(TrotControllerTest, APushOnTheRampMovesTheSwingsLandingsAlongTheFeetsGround
   EXPECT_LT(off_ground_max_m, 1e-6);
 }
 
+TEST(TrotControllerTest, SteppingBackAndSidewaysOffTheRampsFootReadsNoSideSlope) {
+  // slope20's ground has no side slope anywhere: its ramps rise along x only. The trot walks its
+  // front feet onto the ramp, then back off it and sideways at once, as a random operator did:
+  // each foot's ground must stay about level across the heading. Read along the step's own
+  // direction, the height a front foot came down off the ramp was a side slope (in a random
+  // operator's run, 8 deg: its cone tilted 17 deg sideways on the level floor, and the trunk
+  // dropped 13 cm).
+  sim::Simulation sim(kModels + "/scenes/slope20.xml", sim::SimConfig{});
+  standAt(sim, 0.7);  // the ramp's foot at x = 1.0 m, ahead of the front feet
+  TrotController controller(robot(), TrotConfig{});
+  controller.reset(sim.state());
+  control::JointCommand command;
+  control::OperatorCommand op = trottingForward(0.2);
+  double front_x_max_m = 0.0, side_tilt_max_rad = 0.0;
+  while (sim.time_s() < 6.0 - 1e-9) {
+    if (sim.time_s() >= 2.0) op.base_velocity = Eigen::Vector3d(-0.2, 0.1, 0.0);
+    controller.compute(sim.state(), op, command);
+    const control::TrackingDiagnostics& d = *controller.tracking();
+    for (int f = 0; f < control::kNumFeet; ++f) {
+      const Eigen::Vector3d& n = d.ground_normal[f];
+      side_tilt_max_rad = std::max(side_tilt_max_rad, std::abs(std::atan2(n.y(), n.z())));
+      if (f < 2) front_x_max_m = std::max(front_x_max_m, d.foot_pos_m[f].x());
+    }
+    ASSERT_TRUE(sim.stepControlPeriod(command)) << sim.counters().fall_reason;
+  }
+  EXPECT_GT(front_x_max_m, 1.15);           // the front feet stood on the ramp
+  EXPECT_LT(sim.state().q[0] + 0.25, 1.0);  // and came back off it
+  // Measured 0.056 rad: across the ramp's foot the feet's footholds straddle the fold, and the
+  // plane's side slope, which explains a step's sideways part, takes a little of it. Read along
+  // each step, it was 0.154.
+  EXPECT_LT(side_tilt_max_rad, 0.08);
+  EXPECT_EQ(controller.counters().friction_violation_ticks, 0);
+}
+
 // Trots from a stand at x = 0.6 m up the 20 degree ramp and onto its 1.5 m top at 0.45 m/s
-// asked, for 9 s; over the last second (on the top): the CoM's mean speed, the speed limit the
+// asked, for 8.6 s; over the last second (on the top): the CoM's mean speed, the speed limit the
 // trot reported, how far its shaped command went past that limit (m/s) and the base's x range.
 struct TopCrossing {
   bool fell = false;
@@ -431,7 +466,7 @@ TopCrossing crossTheTop(const TrotConfig& config) {
   control::JointCommand command;
   const control::OperatorCommand op = trottingForward(0.45);
   TopCrossing top;
-  const double end_s = 9.0, window_s = 1.0;
+  const double end_s = 8.6, window_s = 1.0;
   while (sim.time_s() < end_s - 1e-9) {
     controller.compute(sim.state(), op, command);
     const control::TrackingDiagnostics& d = *controller.tracking();

@@ -1,8 +1,8 @@
 #pragma once
 // The ground under a blind robot, from where its feet have touched down (issue 11): a plane
 //   z = a + b x + c y   (world, m)
-// fitted by least squares through the most recent footholds (the feet's measured positions at
-// touchdown), started from the four stance feet. It gives
+// fitted by least squares through each foot's most recent footholds (the feet's measured
+// positions at touchdown), started from the four stance feet. It gives
 //   - the ground height under any point, for the CoM's height reference;
 //   - the ground's gradient, for the trunk's pitch and roll references, and across a foot's step
 //     for that foot's own ground (wbc/trot_stack.h);
@@ -26,25 +26,31 @@ inline Eigen::Vector3d normalOfGradient(const Eigen::Vector2d& gradient) {
 Eigen::Vector2d clampedGradient(const Eigen::Vector2d& gradient, double max_rad);
 
 struct TerrainParams {
-  int footholds = 8;              // fitted over the last this many touchdowns (2 of each foot)
+  // Fitted over each foot's last this many footholds. Kept per foot, not as the last 4n
+  // touchdowns of any feet: a trot that stops and restarts with the pair that landed last (or a
+  // foot that lands twice while another searches) would fill a shared window with two diagonal
+  // feet, whose footholds lie on one line, and the plane would tilt about it. On the 20 deg ramp
+  // such a restart read 13 deg along the heading and 12 deg across it, and the trot collapsed.
+  int footholds_per_foot = 2;
   double fit_tolerance_m = 0.02;  // planar() while every foothold is within this of the plane
   double slope_max_rad = 0.5;     // the gradient is clamped to this inclination (about 29 deg)
 };
 
 class TerrainEstimate {
  public:
-  static constexpr int kMaxFootholds = 16;
+  static constexpr int kMaxPerFoot = 4;
   static constexpr int kNumFeet = 4;
 
-  // Throws std::invalid_argument for footholds outside [3, kMaxFootholds] or a negative
+  // Throws std::invalid_argument for footholds_per_foot outside [1, kMaxPerFoot] or a negative
   // tolerance or slope.
   explicit TerrainEstimate(const TerrainParams& params = {});
 
   // Forgets every foothold and starts from the feet where they stand.
   void reset(const std::array<Eigen::Vector3d, kNumFeet>& feet_m);
-  // A touchdown at p (world, m): the oldest foothold beyond `footholds` is dropped, and the plane
-  // is refitted. Non-finite points are ignored.
-  void addFoothold(const Eigen::Vector3d& p_m);
+  // A touchdown of foot (0-3) at p (world, m): that foot's oldest foothold beyond
+  // footholds_per_foot is dropped, and the plane is refitted. Non-finite points and feet outside
+  // 0-3 are ignored.
+  void addFoothold(int foot, const Eigen::Vector3d& p_m);
 
   double heightAt(const Eigen::Vector2d& xy_m) const { return a_ + gradient_.dot(xy_m); }
   // (dz/dx, dz/dy) of the plane.
@@ -54,15 +60,21 @@ class TerrainEstimate {
   // The largest distance (vertical, m) of a fitted foothold from the plane.
   double maxResidual_m() const { return max_residual_m_; }
   bool planar() const { return max_residual_m_ <= params_.fit_tolerance_m; }
-  int count() const { return count_; }
+  // The footholds the plane is fitted through, over all feet.
+  int count() const;
 
  private:
+  // One foot's last footholds, oldest overwritten first.
+  struct Ring {
+    std::array<Eigen::Vector3d, kMaxPerFoot> points{};
+    int count = 0;
+    int next = 0;  // where the next foothold goes
+  };
+
   void refit();
 
   TerrainParams params_;
-  std::array<Eigen::Vector3d, kMaxFootholds> points_{};
-  int count_ = 0;
-  int next_ = 0;  // ring buffer: where the next foothold goes
+  std::array<Ring, kNumFeet> feet_{};
   double a_ = 0.0;
   Eigen::Vector2d gradient_ = Eigen::Vector2d::Zero();
   double max_residual_m_ = 0.0;

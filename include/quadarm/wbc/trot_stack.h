@@ -125,13 +125,12 @@ struct TrotConfig : CoreConfig {
   // slope; the swing feet land at its height under the foothold; the friction polygons take its
   // normal while it fits the footholds. The references follow a plane that moves toward each new
   // fit with this time constant (s), so that a touchdown does not step them.
-  // The plane is fitted through the last 4 touchdowns, each foot's latest foothold: through the
-  // last 8 (two of each), at the top of the ramp the front feet's footholds on the ramp kept the
-  // trunk pitched for the ramp while the front feet stood on the flat, and the front knees
-  // straightened to their stops.
+  // The plane is fitted through each foot's latest foothold: through two of each, at the top of
+  // the ramp the front feet's footholds on the ramp kept the trunk pitched for the ramp while the
+  // front feet stood on the flat, and the front knees straightened to their stops.
   plan::TerrainParams terrain = [] {
     plan::TerrainParams p;
-    p.footholds = 4;
+    p.footholds_per_foot = 1;
     return p;
   }();
   // 0.02 s (10 ticks, half the contact ramp): at 0.3 s the references lagged 9 cm of travel at
@@ -142,7 +141,8 @@ struct TrotConfig : CoreConfig {
   // (millimetres), and the flat trots' figures stay within 1e-3 of theirs.
   double terrain_filter_s = 0.02;
   // Each foot's own ground, for its friction normal and its landing height: the slope of its
-  // chord, from the foothold where its last chord ended to its new one, along its step (chords of
+  // chord, from the foothold where its last chord ended to its new one, along the heading,
+  // forward or back as it stepped (TrotStack::runDirection; chords of
   // at least foot_slope_min_step_m, so short steps add up to one; slopes under
   // foot_slope_deadband count as level), the plane's slope across it. The plane alone is a blend
   // at a ramp's foot or top (the hind feet on the flat, the front ones on the ramp): it tilted
@@ -155,7 +155,7 @@ struct TrotConfig : CoreConfig {
   // Where another foot has stood ahead of a landing foot, on its line (the front feet have been
   // where the hind ones land, walking forward), the ground there is known: the foot's cone is
   // the one common to its chord and the ground from it to that foothold (the nearest from
-  // foot_ahead_min_m to foot_ahead_max_m along its step and within foot_ahead_lateral_max_m
+  // foot_ahead_min_m to foot_ahead_max_m along that line and within foot_ahead_lateral_max_m
   // across; the height it differs by across the line is taken off with the plane's side slope),
   // and that ground gives its next landing height. From its own chord alone, a hind foot stepping
   // from the flat onto a ramp just past its foot (the edge 80 % of the way along its step) read
@@ -452,7 +452,7 @@ class TrotStack final : public TaskStack {
   // rows from lift-off to its scheduled touchdown).
   std::array<bool, control::kNumFeet> swing_trunk_relative_{};
   double stepped_s_ = 0.0;     // > 0: on stepped ground for this much longer (s)
-  bool stepped_down_ = false;  // its last tread step went down
+  bool stepped_down_ = false;  // its last tread step went down, the way the trot walks
   // The swing phase the foot's reference runs on: the retry's, or the schedule's.
   double swingPhase(int foot) const;
   // False (nothing changed) if the restarted swing is refused.
@@ -461,6 +461,9 @@ class TrotStack final : public TaskStack {
   Eigen::Vector2d headingDirection() const;
   // The unit direction of a horizontal step (m), or the heading's for a step in place.
   Eigen::Vector2d stepDirection(const Eigen::Vector2d& step_m) const;
+  // The heading's direction, reversed for a step (m) that went back along it by more than a
+  // step in place: the line a foot's ground is read along.
+  Eigen::Vector2d runDirection(const Eigen::Vector2d& step_m) const;
   // A step from a foot's last foothold to p: a tread-to-tread one (stepped ground).
   bool isTreadStep(const Eigen::Vector3d& from_m, const Eigen::Vector3d& to_m) const;
   std::array<int, control::kNumFeet> touchdown_event_{};  // this tick's (TrackingDiagnostics)
