@@ -123,6 +123,10 @@ TrotStack::TrotStack(const model::RobotModel& model, const TrotConfig& config)
   require(config_.stepped_descent_aim_m >= 0.0, "stepped_descent_aim_m", ">= 0 m",
           config_.stepped_descent_aim_m);
   require(config_.step_rise_min_m > 0.0, "step_rise_min_m", "> 0 m", config_.step_rise_min_m);
+  // A chord's and a look-ahead's run along the heading divide their rise (stepGradient).
+  require(config_.foot_slope_min_step_m > kStepInPlace_m, "foot_slope_min_step_m",
+          "> 0.01 m (a step in place)", config_.foot_slope_min_step_m);
+  require(config_.foot_ahead_min_m > 0.0, "foot_ahead_min_m", "> 0 m", config_.foot_ahead_min_m);
   require(config_.step_slope_min_rad > 0.0 && config_.step_slope_min_rad < 1.5,
           "step_slope_min_rad", "in (0, 1.5) rad", config_.step_slope_min_rad);
   require(config_.stepped_memory_s >= 0.0, "stepped_memory_s", ">= 0 s", config_.stepped_memory_s);
@@ -627,8 +631,9 @@ void TrotStack::updateComReference(const model::RobotDynamics& dyn) {
 
 Eigen::Vector2d TrotStack::stepGradient(const Eigen::Vector3d& step,
                                         const Eigen::Vector2d& along) const {
-  // The plane's slope across the step; the rise along it is what is left of the height change
-  // once the part the step's sideways offset explains is taken off (none for a foot's own step).
+  // The plane's slope across `along`; the rise along it is what is left of the height change
+  // once the part the step's offset across `along` explains is taken off. The caller makes
+  // along.dot(step) at least a chord's or a look-ahead's minimum (both required > 0).
   const Eigen::Vector2d plane = terrain_.gradient();
   const Eigen::Vector2d across = plane - along * along.dot(plane);
   const double rise_m = step.z() - across.dot(step.head<2>());
@@ -645,7 +650,8 @@ void TrotStack::addFoothold(int foot, const Eigen::Vector3d& p_m, bool sensed) {
     stepped_s_ = config_.stepped_memory_s;
     // Down a tread is a descent only when the foot went down the way the trot walks: at a
     // restart on the stairs, a hind foot that had landed on the first tread's nose came 2.6 cm
-    // back off it, and read as a descent it lowered the next swings to the flat ones.
+    // back off it, and read as a descent it lowered the next swings to the flat ones. A step
+    // down against the walk, or with no walking command (turning in place), leaves it as it was.
     const Eigen::Vector2d walk =
         Eigen::Rotation2Dd(yaw_ref_rad_).toRotationMatrix() * command_.head<2>();
     if (p_m.z() > fg.foothold_m.z()) {

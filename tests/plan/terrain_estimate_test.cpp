@@ -99,8 +99,10 @@ TEST(TerrainEstimateTest, DegenerateAndBadFootholdsKeepItFiniteAndBounded) {
 
 TEST(TerrainEstimateTest, APairThatLandsAgainAndAgainLeavesEveryFootInTheFit) {
   // The trot stops on a 20 deg ramp and restarts in place with the pair that landed last (front
-  // left and hind right): that diagonal's footholds lie on one line. The plane must still be
-  // the ramp, from the other pair's latest footholds, not tilt about the diagonal.
+  // left and hind right): that diagonal's footholds lie on one line, and with 3 mm of touchdown
+  // height noise across their centimetre of spread a plane through them alone (the last four
+  // touchdowns) reads (0.333, 0.054) for (0.364, 0). The plane must still be the ramp, from the
+  // other pair's latest footholds.
   const double rise = std::tan(0.349);
   const auto ramp = [rise](double x, double) { return rise * x; };
   TerrainParams p;
@@ -110,12 +112,13 @@ TEST(TerrainEstimateTest, APairThatLandsAgainAndAgainLeavesEveryFootInTheFit) {
   for (int step = 0; step < 3; ++step) {  // in place, a centimetre back and to the side each time
     for (int foot : {0, 3}) {
       auto feet = feetAround(1.5 - 0.01 * step, 0.3 + 0.01 * step, ramp);
-      t.addFoothold(foot, feet[foot]);
+      const double noise_m = (foot == 0) == (step % 2 == 0) ? 0.003 : -0.003;
+      t.addFoothold(foot, feet[foot] + Eigen::Vector3d(0.0, 0.0, noise_m));
     }
   }
   EXPECT_EQ(t.count(), 4);
-  EXPECT_NEAR(t.gradient().x(), rise, 1e-3);
-  EXPECT_NEAR(t.gradient().y(), 0.0, 1e-3);
+  EXPECT_NEAR(t.gradient().x(), rise, 0.02);
+  EXPECT_NEAR(t.gradient().y(), 0.0, 0.02);
   EXPECT_TRUE(t.planar());
 }
 

@@ -426,7 +426,8 @@ TEST(TrotControllerTest, SteppingBackAndSidewaysOffTheRampsFootReadsNoSideSlope)
   controller.reset(sim.state());
   control::JointCommand command;
   control::OperatorCommand op = trottingForward(0.2);
-  double front_x_max_m = 0.0, side_tilt_max_rad = 0.0;
+  double front_x_max_m = 0.0, front_x_last_m = 0.0;  // the front feet's furthest, and at the end
+  double side_tilt_max_rad = 0.0, cone_side_tilt_max_rad = 0.0;
   while (sim.time_s() < 6.0 - 1e-9) {
     if (sim.time_s() >= 2.0) op.base_velocity = Eigen::Vector3d(-0.2, 0.1, 0.0);
     controller.compute(sim.state(), op, command);
@@ -434,16 +435,24 @@ TEST(TrotControllerTest, SteppingBackAndSidewaysOffTheRampsFootReadsNoSideSlope)
     for (int f = 0; f < control::kNumFeet; ++f) {
       const Eigen::Vector3d& n = d.ground_normal[f];
       side_tilt_max_rad = std::max(side_tilt_max_rad, std::abs(std::atan2(n.y(), n.z())));
+      const Eigen::Vector3d& axis = controller.stack().footCone(f).normal;
+      cone_side_tilt_max_rad =
+          std::max(cone_side_tilt_max_rad, std::abs(std::atan2(axis.y(), axis.z())));
       if (f < 2) front_x_max_m = std::max(front_x_max_m, d.foot_pos_m[f].x());
+      if (f < 2)
+        front_x_last_m =
+            f == 0 ? d.foot_pos_m[f].x() : std::max(front_x_last_m, d.foot_pos_m[f].x());
     }
     ASSERT_TRUE(sim.stepControlPeriod(command)) << sim.counters().fall_reason;
   }
-  EXPECT_GT(front_x_max_m, 1.15);           // the front feet stood on the ramp
-  EXPECT_LT(sim.state().q[0] + 0.25, 1.0);  // and came back off it
-  // Measured 0.056 rad: across the ramp's foot the feet's footholds straddle the fold, and the
-  // plane's side slope, which explains a step's sideways part, takes a little of it. Read along
-  // each step, it was 0.154.
+  EXPECT_GT(front_x_max_m, 1.15);  // the front feet stood on the ramp
+  EXPECT_LT(front_x_last_m, 1.0);  // and came back off it, onto the floor
+  // Measured 0.056 rad for the ground, 0.084 for the friction cone's axis (which the HQP uses):
+  // across the ramp's foot the feet's footholds straddle the fold, and the plane's side slope,
+  // which explains a step's sideways part, takes a little of it. Read along each step, they
+  // were 0.154 and 0.223.
   EXPECT_LT(side_tilt_max_rad, 0.08);
+  EXPECT_LT(cone_side_tilt_max_rad, 0.12);
   EXPECT_EQ(controller.counters().friction_violation_ticks, 0);
 }
 
@@ -510,6 +519,16 @@ TEST(TrotControllerTest, AcrossTheTopOfARampTheSpeedIsHeldToWhatTheSlopeLetsItBr
   const TopCrossing free = crossTheTop(unlimited);
   ASSERT_FALSE(free.fell);
   EXPECT_GT(free.speed_m_s, held.limit_m_s + 0.08);
+}
+
+TEST(TrotControllerTest, RefusesAChordOrLookAheadRunThatCouldBeNoRunAtAll) {
+  // A foot's chord and its look-ahead divide their rise by their run along the heading.
+  TrotConfig config;
+  config.foot_slope_min_step_m = 0.0;
+  expectRefusedNaming(config, "foot_slope_min_step_m", "0");
+  config = TrotConfig{};
+  config.foot_ahead_min_m = -0.1;
+  expectRefusedNaming(config, "foot_ahead_min_m", "-0.1");
 }
 
 TEST(TrotControllerTest, RefusesASlopeSpeedLimitNamingTheTrotsOwnField) {

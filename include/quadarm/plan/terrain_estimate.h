@@ -4,8 +4,8 @@
 // fitted by least squares through each foot's most recent footholds (the feet's measured
 // positions at touchdown), started from the four stance feet. It gives
 //   - the ground height under any point, for the CoM's height reference;
-//   - the ground's gradient, for the trunk's pitch and roll references, and across a foot's step
-//     for that foot's own ground (wbc/trot_stack.h);
+//   - the ground's gradient, for the trunk's pitch and roll references, and across the heading
+//     for each foot's own ground (wbc/trot_stack.h);
 //   - whether it fits every foothold within fit_tolerance_m (planar()): a plane through the
 //     treads of a staircase tilts about 18 deg while every tread is flat.
 // The heights are those of the feet's reference points (the same point dyn.foot_pos_m gives), so
@@ -66,7 +66,11 @@ class TerrainEstimate {
  private:
   // One foot's last footholds, oldest overwritten first.
   struct Ring {
-    std::array<Eigen::Vector3d, kMaxPerFoot> points{};
+    std::array<Eigen::Vector3d, kMaxPerFoot> points = [] {
+      std::array<Eigen::Vector3d, kMaxPerFoot> zeros;
+      zeros.fill(Eigen::Vector3d::Zero());  // only the first `count` are read
+      return zeros;
+    }();
     int count = 0;
     int next = 0;  // where the next foothold goes
   };

@@ -144,7 +144,10 @@ struct TrotConfig : CoreConfig {
   // chord, from the foothold where its last chord ended to its new one, along the heading,
   // forward or back as it stepped (TrotStack::runDirection; chords of
   // at least foot_slope_min_step_m, so short steps add up to one; slopes under
-  // foot_slope_deadband count as level), the plane's slope across it. The plane alone is a blend
+  // foot_slope_deadband count as level), the plane's slope across the heading explaining the
+  // step's sideways part (a diagonal step's run is its part along the heading, so a step 5 cm
+  // forward and 20 cm sideways divides its height noise by 5 cm: on flat ground, turning in place
+  // in trot_flat, one foot read 0.03 rad once). The plane alone is a blend
   // at a ramp's foot or top (the hind feet on the flat, the front ones on the ramp): it tilted
   // 4-9 deg while the front feet stood on 20 deg and pushed outside their true cones (slid
   // 0.15 m), and it put the hind feet's landings 1-4 cm above the floor. A foot's friction cone
@@ -344,6 +347,8 @@ class TrotStack final : public TaskStack {
   const PointReference& comReference() const { return com_ref_; }
   const ArmTarget& arm() const { return arm_; }
   const plan::TerrainEstimate& terrain() const { return terrain_; }
+  // The friction cone a foot (0-3) stands in, from its own ground (TrotConfig::foot_*).
+  const plan::FootFrictionCone& footCone(int foot) const { return foot_ground_[foot].cone; }
   // Replans between touchdowns, triggered by a CoM velocity off its plan (a push).
   long midStepReplans() const { return mid_step_replans_; }
 
@@ -424,7 +429,8 @@ class TrotStack final : public TaskStack {
   std::array<FootGround, control::kNumFeet> foot_ground_{};
   // The feet's recent sensed footholds, for the ground ahead of a landing foot.
   plan::FootholdHistory history_;
-  // The ground's gradient along `along` from a step of `step` (m), with the plane's across it.
+  // The ground's gradient along `along` (unit) from a step of `step` (m), with the plane's across
+  // it; along.dot(step) must be positive and not small.
   Eigen::Vector2d stepGradient(const Eigen::Vector3d& step, const Eigen::Vector2d& along) const;
   // A touchdown of `foot` at p: the terrain plane's and the foot's own ground. sensed: its
   // contact was felt (not a search that gave up); only those are ground for the other feet.
