@@ -326,6 +326,10 @@ Eigen::Vector2d TrotStack::headingDirection() const {
   return Eigen::Vector2d(std::cos(yaw_ref_rad_), std::sin(yaw_ref_rad_));
 }
 
+Eigen::Vector2d TrotStack::worldFromHeading(const Eigen::Vector2d& v) const {
+  return Eigen::Rotation2Dd(yaw_ref_rad_).toRotationMatrix() * v;
+}
+
 Eigen::Vector2d TrotStack::runDirection(const Eigen::Vector2d& step_m) const {
   const Eigen::Vector2d heading = headingDirection();
   return step_m.dot(heading) < -kStepInPlace_m ? Eigen::Vector2d(-heading) : heading;
@@ -652,8 +656,7 @@ void TrotStack::addFoothold(int foot, const Eigen::Vector3d& p_m, bool sensed) {
     // restart on the stairs, a hind foot that had landed on the first tread's nose came 2.6 cm
     // back off it, and read as a descent it lowered the next swings to the flat ones. A step
     // down against the walk, or with no walking command (turning in place), leaves it as it was.
-    const Eigen::Vector2d walk =
-        Eigen::Rotation2Dd(yaw_ref_rad_).toRotationMatrix() * command_.head<2>();
+    const Eigen::Vector2d walk = worldFromHeading(command_.head<2>());
     if (p_m.z() > fg.foothold_m.z()) {
       stepped_down_ = false;
     } else if (walk.dot((p_m - fg.foothold_m).head<2>()) > 0.0) {
@@ -724,8 +727,7 @@ double TrotStack::speedLimit_m_s(const Eigen::Vector2d& heading_velocity_m_s) co
   // what carries a slow climb). The limit is for the way across and down.
   const double speed_m_s = heading_velocity_m_s.norm();
   if (!(speed_m_s > 0.0)) return slope_speed_.limit_m_s();
-  const Eigen::Vector2d along =
-      Eigen::Rotation2Dd(yaw_ref_rad_).toRotationMatrix() * heading_velocity_m_s / speed_m_s;
+  const Eigen::Vector2d along = worldFromHeading(heading_velocity_m_s) / speed_m_s;
   const bool climbing = ground_gradient_.dot(along) > std::tan(config_.slope_level_rad);
   return climbing ? std::numeric_limits<double>::infinity() : slope_speed_.limit_m_s();
 }
@@ -818,8 +820,7 @@ void TrotStack::updateLevels(const TickContext& tick, std::span<qp::Task> levels
 void TrotStack::updateHeadingFrame(const model::RobotDynamics& dyn) {
   const double dt = config_.control_dt_s;
   const double walking = gait_.mode() == plan::GaitMode::Standing ? 0.0 : 1.0;
-  const Eigen::Vector2d v_cmd =
-      walking * (Eigen::Rotation2Dd(yaw_ref_rad_).toRotationMatrix() * command_.head<2>());
+  const Eigen::Vector2d v_cmd = walking * worldFromHeading(command_.head<2>());
   const Eigen::Vector2d pull =
       config_.heading_frame_pull_1_s * (dyn.base_pos_m.head<2>() - heading_.origin_m.head<2>());
   heading_.vel_m_s.head<2>() = v_cmd + pull;

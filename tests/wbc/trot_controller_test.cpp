@@ -43,6 +43,19 @@ void standAt(sim::Simulation& sim, double x_m) {
   sim.reset(q0, model::VectorV::Zero());
 }
 
+// A trot on models/scenes/<scene>.xml from a stand with its base at x_m (standAt), its
+// controller reset to that state. Tests bind its parts: auto& [sim, controller, command] = run.
+struct TrotRun {
+  TrotRun(const std::string& scene, double x_m, const TrotConfig& config)
+      : sim(kModels + "/scenes/" + scene + ".xml", sim::SimConfig{}), controller(robot(), config) {
+    standAt(sim, x_m);
+    controller.reset(sim.state());
+  }
+  sim::Simulation sim;
+  TrotController controller;
+  control::JointCommand command;
+};
+
 // The controller refuses `config` with an error naming TrotConfig.<field> and the value it got.
 void expectRefusedNaming(const TrotConfig& config, const std::string& field,
                          const std::string& got) {
@@ -177,11 +190,8 @@ struct StepUp {
 // Blind, from 0.17 m before the first 10 cm riser of stairs10 (front feet at x = 0.83, the riser
 // at 1.0), 2.5 s of trotting at 0.2 m/s.
 StepUp trotUpTheFirstStep(const TrotConfig& config) {
-  sim::Simulation sim(kModels + "/scenes/stairs10.xml", sim::SimConfig{});
-  standAt(sim, 0.6);
-  TrotController controller(robot(), config);
-  controller.reset(sim.state());
-  control::JointCommand command;
+  TrotRun run("stairs10", 0.6, config);
+  auto& [sim, controller, command] = run;
   control::OperatorCommand op = trottingForward(0.2);
   StepUp out;
   std::array<double, control::kNumFeet> liftoff_z{}, apex_z{};
@@ -272,13 +282,10 @@ TEST(TrotControllerTest, AStopOnTheStairsKeepsTheirSwingsRaisedForTheNextStart) 
   // Up the first step as above, then no command for 4 s (longer than stepped_memory_s: the
   // trot stops and stands), then on again: the first swings of the new start are still the
   // stairs' 0.14 m ones, not the flat 0.08 m that met the risers.
-  sim::Simulation sim(kModels + "/scenes/stairs10.xml", sim::SimConfig{});
-  standAt(sim, 0.6);
   TrotConfig config;
   ASSERT_LT(config.stepped_memory_s, 4.0);
-  TrotController controller(robot(), config);
-  controller.reset(sim.state());
-  control::JointCommand command;
+  TrotRun run("stairs10", 0.6, config);
+  auto& [sim, controller, command] = run;
   control::OperatorCommand op = trottingForward(0.0);
   const double restart_s = 6.5;
   std::array<bool, control::kNumFeet> was_stance{true, true, true, true};
@@ -323,11 +330,8 @@ struct StepOff {
 
 // From 0.21 m before the edge (front feet at x = 0.39, the edge at 0.6), 2.5 s at 0.2 m/s.
 StepOff trotOffTheLedge(const TrotConfig& config) {
-  sim::Simulation sim(kModels + "/scenes/ledge15.xml", sim::SimConfig{});
-  standAt(sim, 0.15);
-  TrotController controller(robot(), config);
-  controller.reset(sim.state());
-  control::JointCommand command;
+  TrotRun run("ledge15", 0.15, config);
+  auto& [sim, controller, command] = run;
   const control::OperatorCommand op = trottingForward(0.2);
   StepOff out;
   std::array<bool, 2> on_floor{};
@@ -372,12 +376,9 @@ TEST(TrotControllerTest, APushOnTheRampMovesTheSwingsLandingsAlongTheFeetsGround
   // foot's estimated ground (its rise along the foot's gradient), as the swing's first landing
   // is: a level move aimed a foot moved 10 cm up the ramp 3.6 cm into it (and down one, 3.6 cm
   // above it, where the foot then searched while the CoM ran on).
-  sim::Simulation sim(kModels + "/scenes/slope20.xml", sim::SimConfig{});
-  standAt(sim, 0.4);
+  TrotRun run("slope20", 0.4, TrotConfig{});
+  auto& [sim, controller, command] = run;
   sim.addPush(sim::Push{"trunk", Eigen::Vector3d(120.0, 0.0, 0.0), 4.5, 0.1});
-  TrotController controller(robot(), TrotConfig{});
-  controller.reset(sim.state());
-  control::JointCommand command;
   control::OperatorCommand op = trottingForward(0.3);
   std::array<bool, control::kNumFeet> was_swing{};
   std::array<Eigen::Vector3d, control::kNumFeet> last_target;
@@ -420,11 +421,9 @@ TEST(TrotControllerTest, SteppingBackAndSidewaysOffTheRampsFootReadsNoSideSlope)
   // direction, the height a front foot came down off the ramp was a side slope (in a random
   // operator's run, 8 deg: its cone tilted 17 deg sideways on the level floor, and the trunk
   // dropped 13 cm).
-  sim::Simulation sim(kModels + "/scenes/slope20.xml", sim::SimConfig{});
-  standAt(sim, 0.7);  // the ramp's foot at x = 1.0 m, ahead of the front feet
-  TrotController controller(robot(), TrotConfig{});
-  controller.reset(sim.state());
-  control::JointCommand command;
+  // The ramp's foot at x = 1.0 m, ahead of the front feet.
+  TrotRun run("slope20", 0.7, TrotConfig{});
+  auto& [sim, controller, command] = run;
   control::OperatorCommand op = trottingForward(0.2);
   double front_x_max_m = 0.0, front_x_last_m = 0.0;  // the front feet's furthest, and at the end
   double side_tilt_max_rad = 0.0, cone_side_tilt_max_rad = 0.0;
@@ -468,11 +467,8 @@ struct TopCrossing {
   double x_max_m = -std::numeric_limits<double>::infinity();
 };
 TopCrossing crossTheTop(const TrotConfig& config) {
-  sim::Simulation sim(kModels + "/scenes/slope20.xml", sim::SimConfig{});
-  standAt(sim, 0.6);
-  TrotController controller(robot(), config);
-  controller.reset(sim.state());
-  control::JointCommand command;
+  TrotRun run("slope20", 0.6, config);
+  auto& [sim, controller, command] = run;
   const control::OperatorCommand op = trottingForward(0.45);
   TopCrossing top;
   const double end_s = 8.6, window_s = 1.0;

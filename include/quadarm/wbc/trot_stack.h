@@ -465,6 +465,8 @@ class TrotStack final : public TaskStack {
   bool startRiserRetry(int foot, const Eigen::Vector3d& hit_m);
   // The heading's unit direction (world, horizontal): the yaw reference's.
   Eigen::Vector2d headingDirection() const;
+  // A horizontal vector in the heading frame (the yaw reference's), in the world.
+  Eigen::Vector2d worldFromHeading(const Eigen::Vector2d& v) const;
   // The unit direction of a horizontal step (m), or the heading's for a step in place.
   Eigen::Vector2d stepDirection(const Eigen::Vector2d& step_m) const;
   // The heading's direction, reversed for a step (m) that went back along it by more than a
